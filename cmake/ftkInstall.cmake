@@ -1,0 +1,30 @@
+# Install rules: headers, the apps into bin/, the baselines into share/ftk/baselines/, and a
+# CMake package so that `find_package(ftk CONFIG REQUIRED [COMPONENTS urdf nlopt])` works.
+include(CMakePackageConfigHelpers)
+
+set(FTK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/ftk" CACHE STRING
+  "Where the ftk CMake package is installed")
+
+install(DIRECTORY include/ftk DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(DIRECTORY data/baselines/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ftk/baselines")
+
+set(_ftk_targets ftk)
+if(FTK_HAVE_URDF)
+  list(APPEND _ftk_targets ftk_urdf)
+endif()
+if(FTK_HAVE_NLOPT)
+  list(APPEND _ftk_targets ftk_nlopt)
+endif()
+install(TARGETS ${_ftk_targets} EXPORT ftkTargets)
+install(EXPORT ftkTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
+
+configure_package_config_file(cmake/ftkConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/ftkConfig.cmake"
+  INSTALL_DESTINATION "${FTK_INSTALL_CMAKEDIR}")
+# Header-only: the package fits any architecture.
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ftkConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/ftkConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/ftkConfigVersion.cmake"
+  DESTINATION "${FTK_INSTALL_CMAKEDIR}")
