@@ -37,6 +37,16 @@ class JacobianSvd {
     svd_.compute(J_, Eigen::ComputeFullU | Eigen::ComputeFullV);
   }
 
+  /// As compute(data), with the columns of the joints where `locked` is true set to zero: the
+  /// SVD of the Jacobian of the remaining joints (the DLS step then leaves locked joints alone).
+  template <typename DL>
+  void compute(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
+    J_ = task_jacobian<T>(data);
+    for (int i = 0; i < n_; ++i)
+      if (locked[i]) J_.col(i).setZero();
+    svd_.compute(J_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  }
+
   int dof() const { return n_; }
   int rank_capacity() const { return std::min(m, n_); }  ///< number of singular values
   int redundancy() const { return std::max(0, n_ - m); }  ///< generic null-space dimension
