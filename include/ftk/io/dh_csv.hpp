@@ -12,8 +12,11 @@
 #pragma once
 
 #include <array>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -60,6 +63,19 @@ enum Column { kAlpha, kA, kD, kTheta, kOffset, kMin, kMax, kColumnCount };
 inline constexpr std::array<const char*, kColumnCount> kColumnNames = {
     "alpha_deg", "a_m", "d_m", "theta_deg", "offset_deg", "min_deg", "max_deg"};
 
+inline constexpr std::array<const char*, 4> kMetadataKeys = {"task", "convention", "base", "tool"};
+
+/// Why `text` is not a number (parse_double failed on it).
+inline std::string not_a_number(std::string_view text) {
+  std::string_view s = trim(text);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double v = 0;
+  if (!s.empty() && std::from_chars(s.data(), s.data() + s.size(), v).ec ==
+                        std::errc::result_out_of_range)
+    return "is out of the range of a double";
+  return "is not a number";
+}
+
 inline Eigen::Isometry3d parse_placement(std::string_view value, const std::string& file,
                                          int line, int column, const char* key) {
   std::array<double, 6> v{};
@@ -70,7 +86,8 @@ inline Eigen::Isometry3d parse_placement(std::string_view value, const std::stri
     const std::optional<double> x = parse_double(word);
     if (!x || !std::isfinite(*x))
       throw ParseError(file, line, column,
-                       std::string("'# ") + key + ":' expects 6 finite numbers, got '" + word +
+                       std::string("'# ") + key +
+                           ":' expects 6 finite numbers (x y z roll pitch yaw), got '" + word +
                            "'");
     if (count < 6) v[count] = *x;
     ++count;
@@ -95,16 +112,21 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
   bool seen[4] = {false, false, false, false};  // task, convention, base, tool
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
 
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw ParseError(file, 0, 0, "the file is empty");
+
   int line_no = 0;
+  int header_line = 0;
   std::size_t pos = 0;
-  while (pos <= text.size()) {
+  while (pos < text.size()) {
     const std::size_t eol = text.find('\n', pos);
     std::string_view line =
         text.substr(pos, eol == std::string_view::npos ? std::string_view::npos : eol - pos);
-    pos = eol == std::string_view::npos ? text.size() + 1 : eol + 1;
+    pos = eol == std::string_view::npos ? text.size() : eol + 1;
     ++line_no;
-    if (line.find('\0') != std::string_view::npos)
-      throw ParseError(file, line_no, 0, "binary data (NUL byte); is this a DH CSV file?");
+    if (const std::size_t nul = line.find('\0'); nul != std::string_view::npos)
+      throw ParseError(file, line_no, static_cast<int>(nul + 1),
+                       "binary data (NUL byte); is this a DH CSV file?");
 
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) {
@@ -115,7 +137,7 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
       const std::string_view value =
           colon == std::string_view::npos ? std::string_view() : trim(comment.substr(colon + 1));
       const int column = static_cast<int>(hash + 1);
-      static constexpr const char* kKeys[] = {"task", "convention", "base", "tool"};
+      const auto& kKeys = kMetadataKeys;
       for (int k = 0; k < 4; ++k) {
         if (key != kKeys[k]) continue;
         if (have_header)
@@ -157,13 +179,16 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
         for (int k = 0; k < kColumnCount; ++k)
           if (cells[c].text == kColumnNames[k]) which = k;
         if (which < 0) {
-          const bool numeric = parse_double(cells[c].text).has_value();
+          if (parse_double(cells[c].text).has_value())
+            throw ParseError(file, line_no, cells[c].column,
+                             "expected the header 'alpha_deg,a_m,d_m,theta_deg' before the rows");
+          if (cells[c].text.empty())
+            throw ParseError(file, line_no, cells[c].column,
+                             "empty column name in the header (a stray comma?)");
           throw ParseError(file, line_no, cells[c].column,
-                           numeric ? std::string("expected the header "
-                                                 "'alpha_deg,a_m,d_m,theta_deg' before the rows")
-                                   : "unknown column '" + std::string(cells[c].text) +
-                                         "' (known: alpha_deg, a_m, d_m, theta_deg, offset_deg, "
-                                         "min_deg, max_deg)");
+                           "unknown column '" + std::string(cells[c].text) +
+                               "' (known: alpha_deg, a_m, d_m, theta_deg, offset_deg, min_deg, "
+                               "max_deg)");
         }
         if (index[which] >= 0)
           throw ParseError(file, line_no, cells[c].column,
@@ -178,13 +203,16 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
       if ((index[kMin] < 0) != (index[kMax] < 0))
         throw ParseError(file, line_no, 1, "min_deg and max_deg must be given together");
       have_header = true;
+      header_line = line_no;
       continue;
     }
 
+    // Too many cells: point at the first extra one; too few: just past the last one.
     if (static_cast<int>(cells.size()) != n_columns)
-      throw ParseError(file, line_no, cells.size() > static_cast<std::size_t>(n_columns)
-                                          ? cells[n_columns].column
-                                          : 1,
+      throw ParseError(file, line_no,
+                       cells.size() > static_cast<std::size_t>(n_columns)
+                           ? cells[n_columns].column
+                           : static_cast<int>(line.find_last_not_of(" \t\r")) + 2,
                        "expected " + std::to_string(n_columns) + " columns, got " +
                            std::to_string(cells.size()));
     std::array<double, kColumnCount> v{0, 0, 0, 0, 0, -kInf, kInf};
@@ -195,8 +223,10 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
       const std::optional<double> x = parse_double(cell.text);
       if (!x)
         throw ParseError(file, line_no, cell.column,
-                         std::string("expected a number in column '") + kColumnNames[k] +
-                             "', got '" + std::string(cell.text) + "'");
+                         cell.text.empty()
+                             ? std::string("column '") + kColumnNames[k] + "' is empty"
+                             : std::string("column '") + kColumnNames[k] + "': '" +
+                                   std::string(cell.text) + "' " + not_a_number(cell.text));
       if (!std::isfinite(*x))
         throw ParseError(file, line_no, cell.column,
                          std::string("column '") + kColumnNames[k] + "' must be finite, got '" +
@@ -217,15 +247,24 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
     row.upper = std::isfinite(v[kMax]) ? deg_to_rad(v[kMax]) : kInf;
     table.rows.push_back(row);
   }
-  if (!have_header) throw ParseError(file, line_no, 0, "no header and no joint rows");
-  if (table.rows.empty()) throw ParseError(file, line_no, 0, "the table has no joint rows");
+  if (!have_header)
+    throw ParseError(file, line_no, 0,
+                     "no header 'alpha_deg,a_m,d_m,theta_deg' and no joint rows, only comments");
+  if (table.rows.empty())
+    throw ParseError(file, header_line, 0, "the header is not followed by any joint rows");
   return table;
 }
 
 /// Reads a DH CSV file.
 inline DhTable read_dh_csv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ParseError(path, 0, 0, "is a directory, not a DH CSV file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, 0, "cannot open the file");
+  if (!in)
+    throw ParseError(path, 0, 0,
+                     std::filesystem::exists(path, ec) ? "cannot open the file"
+                                                       : "no such file");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw ParseError(path, 0, 0, "cannot read the file");
@@ -234,6 +273,7 @@ inline DhTable read_dh_csv(const std::string& path) {
 
 /// DH CSV text for a table, with round-trip precision; reads back to the same doubles.
 inline std::string format_dh_csv(const DhTable& table, const std::string& comment = "") {
+  if (table.rows.empty()) throw InvalidArgument("DH CSV: the table has no joints");
   for (const DhRow& r : table.rows) {
     if (r.type != JointType::revolute)
       throw InvalidArgument("DH CSV holds revolute joints only");
@@ -243,7 +283,17 @@ inline std::string format_dh_csv(const DhTable& table, const std::string& commen
   std::string s;
   if (!comment.empty()) {
     std::istringstream lines(comment);
-    for (std::string l; std::getline(lines, l);) s += "# " + l + "\n";
+    for (std::string l; std::getline(lines, l);) {
+      if (!l.empty() && l.back() == '\r') l.pop_back();
+      // A comment line that reads like metadata ("task: pose") would be taken for it.
+      const std::string_view key = detail::trim(std::string_view(l).substr(0, l.find(':')));
+      bool metadata = l.find(':') != std::string::npos;
+      if (metadata) {
+        metadata = false;
+        for (const char* k : detail::kMetadataKeys) metadata = metadata || key == k;
+      }
+      s += (metadata ? "# | " : "# ") + l + "\n";
+    }
   }
   if (table.task) s += std::string("# task: ") + to_string(*table.task) + "\n";
   if (table.convention != Convention::standard) s += "# convention: modified\n";

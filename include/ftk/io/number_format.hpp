@@ -42,7 +42,10 @@ inline std::string format_angle_deg(double rad) {
 inline std::optional<double> parse_double(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (!s.empty() && s.front() == '+') {
+    s.remove_prefix(1);
+    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return std::nullopt;  // "+-1"
+  }
   if (s.empty()) return std::nullopt;
   double v = 0;
   const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
