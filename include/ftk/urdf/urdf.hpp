@@ -1,0 +1,28 @@
+// ftk::urdf — URDF in and out (the optional target ftk::urdf; the core never includes it).
+//   chain.hpp   the revolute chain between two links of a URDF, with line-precise errors
+//   to_dh.hpp   its exact standard-DH table (base and tool transforms, angle offsets)
+//   export.hpp  URDF text for any DH table
+// The two calls the tools need:
+//   ftk::urdf::load_dh_table(path, base_link, tip_link)  URDF file -> DhTable
+//   ftk::urdf::to_urdf(table, robot_name)                DhTable -> URDF text
+#pragma once
+
+#include <string>
+
+#include "ftk/dh_table.hpp"
+#include "ftk/urdf/chain.hpp"
+#include "ftk/urdf/export.hpp"
+#include "ftk/urdf/to_dh.hpp"
+
+namespace ftk::urdf {
+
+/// The standard-DH table of the chain from base_link to tip_link of a URDF file (empty names:
+/// the root link, and the single end of the arm; see chain.hpp). Throws ParseError for a file
+/// that cannot be read or modelled (file:line:col), InvalidArgument for link names that do not
+/// fit it. The table's configuration (theta) is the URDF zero, its limits the URDF's.
+inline DhTable load_dh_table(const std::string& path, const std::string& base_link = "",
+                             const std::string& tip_link = "") {
+  return to_dh_table(read_chain(path, base_link, tip_link));
+}
+
+}  // namespace ftk::urdf
