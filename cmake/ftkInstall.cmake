@@ -1,5 +1,7 @@
 # Install rules: headers, the apps into bin/, the baselines into share/ftk/baselines/, and a
 # CMake package so that `find_package(ftk CONFIG REQUIRED [COMPONENTS urdf nlopt])` works.
+# The core and each optional part have export files of their own, so a user of the core needs
+# neither urdfdom nor NLopt on their machine.
 include(CMakePackageConfigHelpers)
 
 set(FTK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/ftk" CACHE STRING
@@ -8,15 +10,16 @@ set(FTK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/ftk" CACHE STRING
 install(DIRECTORY include/ftk DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(DIRECTORY data/baselines/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ftk/baselines")
 
-set(_ftk_targets ftk)
+install(TARGETS ftk EXPORT ftkTargets)
+install(EXPORT ftkTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
 if(FTK_HAVE_URDF)
-  list(APPEND _ftk_targets ftk_urdf)
+  install(TARGETS ftk_urdf EXPORT ftkUrdfTargets)
+  install(EXPORT ftkUrdfTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
 endif()
 if(FTK_HAVE_NLOPT)
-  list(APPEND _ftk_targets ftk_nlopt)
+  install(TARGETS ftk_nlopt EXPORT ftkNloptTargets)
+  install(EXPORT ftkNloptTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
 endif()
-install(TARGETS ${_ftk_targets} EXPORT ftkTargets)
-install(EXPORT ftkTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
 
 configure_package_config_file(cmake/ftkConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/ftkConfig.cmake"

@@ -15,8 +15,14 @@ endif()
 
 set(FTK_HAVE_NLOPT OFF)
 if(FTK_WITH_NLOPT)
+  # Debian ships two NLopt packages, nlopt (NLopt::nlopt) and nlopt_cxx (NLopt::nlopt_cxx); the
+  # order in which find_package sees them depends on the file system, so pick by name.
+  set(CMAKE_FIND_PACKAGE_SORT_ORDER NAME)
+  set(CMAKE_FIND_PACKAGE_SORT_DIRECTION ASC)
   find_package(NLopt QUIET)
-  if(NLopt_FOUND)
+  unset(CMAKE_FIND_PACKAGE_SORT_ORDER)
+  unset(CMAKE_FIND_PACKAGE_SORT_DIRECTION)
+  if(NLopt_FOUND AND TARGET NLopt::nlopt)
     add_library(ftk_nlopt INTERFACE)
     add_library(ftk::nlopt ALIAS ftk_nlopt)
     set_target_properties(ftk_nlopt PROPERTIES EXPORT_NAME nlopt)
