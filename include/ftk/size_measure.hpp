@@ -1,0 +1,139 @@
+// The size of the self-motion manifolds of a location, whatever the redundancy r = n − m
+// (DESIGN.md §1, §3): r = 1 traces every manifold (the locked-joint sweep may cross-check it);
+// r ≥ 2 reports the locked-joint measure, with the eq. 7 estimate (a lower bound) beside it;
+// r ≤ 0 has isolated solutions only, so every range is 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "ftk/data.hpp"
+#include "ftk/jacobian_svd.hpp"
+#include "ftk/kinematics.hpp"
+#include "ftk/location_measure.hpp"
+#include "ftk/locked_joint.hpp"
+#include "ftk/model.hpp"
+#include "ftk/range_estimate.hpp"
+#include "ftk/task.hpp"
+
+namespace ftk {
+
+/// Which figure is "the size" (the designer's objective).
+enum class SizeMethod {
+  standard,  ///< traced for r = 1, locked-joint for r ≥ 2 (what ftk_analyze reports)
+  eq7,       ///< the eq. 7 estimate for r ≥ 2 (fast lower bound; traced for r = 1)
+  locked,    ///< the locked-joint measure for any r
+};
+
+struct SizeOptions {
+  SizeMethod method = SizeMethod::standard;
+  MeasureOptions manifolds;    ///< tracer and multi-start IK (r = 1)
+  LockedJointOptions locked;   ///< locked-joint sweep
+  RangeEstimateOptions eq7;    ///< eq. 7 estimate (r ≥ 2)
+  bool verify_locked = false;  ///< r = 1: also run the locked-joint sweep
+  bool with_eq7 = true;        ///< r ≥ 2 and method standard: also report the eq. 7 figure
+};
+
+struct SizeReport {
+  int redundancy = 0;
+  double size = 0;
+  Eigen::VectorXd ranges;
+  double optimal_size = 0;  ///< n·2π
+  int manifolds = 0;
+  int singular_points = 0;
+  double min_cond = kInf;
+  Eigen::VectorXd min_cond_theta;
+  double frac_cond_below = 0;
+  bool complete = true;
+  std::optional<double> size_locked;
+  Eigen::VectorXd ranges_locked;
+  std::optional<double> size_eq7;
+  Eigen::VectorXd ranges_eq7;
+  ManifoldMeasure traced;  ///< r = 1: the tracer's result (samples when requested)
+
+  double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
+};
+
+/// Measures the location f(q) from the configuration q on one of its manifolds.
+template <Task T, int N>
+SizeReport measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>& q,
+                        const SizeOptions& options = {}) {
+  constexpr int m = TaskTraits<T>::m;
+  const int n = model.dof();
+  SizeReport report;
+  report.redundancy = n - m;
+  report.optimal_size = n * kTwoPi;
+  report.ranges = Eigen::VectorXd::Zero(n);
+  Data<N> data(model);
+  forward_kinematics(model, data, q);
+  const Eigen::Isometry3d x_d = data.tool;
+
+  // Dexterity at the configurations a measure visits; the tracer keeps its own.
+  JacobianSvd<T, N> svd(n);
+  const auto consider = [&](const Eigen::Matrix<double, N, 1>& c) {
+    compute_kinematics(model, data, c);
+    svd.compute(data);
+    const double cond = svd.condition_number();
+    if (cond < report.min_cond) {
+      report.min_cond = cond;
+      report.min_cond_theta = c;
+    }
+  };
+  const auto take_locked = [&](const LockedJointResult<N>& r) {
+    report.size_locked = r.size;
+    report.ranges_locked = r.ranges;
+    report.complete = report.complete && r.complete();
+  };
+
+  if (report.redundancy <= 0) {
+    consider(q);
+    report.manifolds = 1;
+    return report;
+  }
+  const bool traced = report.redundancy == 1 && options.method != SizeMethod::locked;
+  if (traced) {
+    report.traced = measure_manifolds<T, N>(model, x_d, q, options.manifolds);
+    const ManifoldMeasure& t = report.traced;
+    report.size = t.size();
+    for (int i = 0; i < n; ++i) report.ranges[i] = t.range(i);
+    report.manifolds = t.manifolds;
+    report.singular_points = static_cast<int>(t.singular_points.size());
+    report.min_cond = t.min_cond;
+    report.min_cond_theta = t.min_cond_theta;
+    report.frac_cond_below = t.frac_cond_below();
+    report.complete = t.complete;
+  }
+  const bool locked = options.method == SizeMethod::locked ||
+                      (report.redundancy >= 2 && options.method == SizeMethod::standard) ||
+                      (report.redundancy == 1 && options.verify_locked);
+  if (locked) {
+    const LockedJointResult<N> r = locked_joint_measure<T, N>(model, x_d, {q}, options.locked);
+    take_locked(r);
+    if (!traced) {
+      report.size = r.size;
+      report.ranges = r.ranges;
+      for (const auto& per_joint : r.witnesses)
+        for (const auto& w : per_joint) consider(w);
+      report.manifolds = r.seeds;
+    }
+  }
+  const bool eq7 = report.redundancy >= 2 &&
+                   (options.method == SizeMethod::eq7 ||
+                    (options.method == SizeMethod::standard && options.with_eq7));
+  if (eq7) {
+    const RangeEstimate e = estimate_ranges<T, N>(model, x_d, q, options.eq7);
+    report.size_eq7 = e.size;
+    report.ranges_eq7 = e.ranges;
+    if (options.method == SizeMethod::eq7) {
+      report.size = e.size;
+      report.ranges = e.ranges;
+      consider(q);
+      report.manifolds = 1;
+    }
+  }
+  if (!std::isfinite(report.min_cond)) consider(q);
+  return report;
+}
+
+}  // namespace ftk
