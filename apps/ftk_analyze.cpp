@@ -1,1 +1,80 @@
-int main(){}
+// ftk_analyze: measures a robot from a DH CSV at the table's configuration (or --q) and prints
+// one CSV row: dof, task, tool position [m], tool orientation as a unit quaternion (qw ≥ 0) and
+// the singular values of the task Jacobian, descending (DESIGN.md §5).
+//
+// The runtime task and joint count are dispatched once to analyze<N, T> (analyze.hpp), so the
+// fixed-size code path runs; a new column is one more add(row, ...) there.
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <iostream>
+#include <string>
+
+#include "analyze.hpp"
+#include "app_common.hpp"
+#include "ftk/dh_table.hpp"
+#include "ftk/dispatch.hpp"
+#include "ftk/io/dh_csv.hpp"
+#include "ftk/task.hpp"
+#include "ftk/version.hpp"
+
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "Measures a robot given as a DH CSV file at one configuration and prints one CSV row:\n"
+      "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,...,sigma_k (tool position [m], tool orientation\n"
+      "as a unit quaternion with qw >= 0, singular values of the task Jacobian, descending,\n"
+      "k = min(m, dof)). Numbers have round-trip precision.",
+      "ftk_analyze"};
+  app.set_version_flag("--version", std::string("ftk_analyze ") + FTK_VERSION_STRING);
+  std::string dh_path, q_text, task_text;
+  app.add_option("--dh", dh_path,
+                 "Robot as DH CSV (alpha_deg,a_m,d_m,theta_deg[,...]); a relative path that does "
+                 "not exist here is looked up in the installed data folder, e.g. "
+                 "baselines/pa10.csv")
+      ->required()
+      ->type_name("FILE");
+  app.add_option("--q", q_text,
+                 "Joint configuration in degrees, one per joint, comma-separated (default: the "
+                 "table's theta_deg column); negative first angle: --q=-90,0,...")
+      ->type_name("DEG,DEG,...");
+  app.add_option("--task", task_text,
+                 "Task space: position (m=3), pose (m=6), orientation (m=3) or planar (m=2); "
+                 "default: the file's '# task:' line, else pose")
+      ->check(CLI::IsMember({"position", "pose", "orientation", "planar"}))
+      ->type_name("TASK");
+  app.footer(ftk::app::kExitCodeHelp);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    throw ftk::app::UsageError(e.what());
+  }
+
+  const ftk::DhTable table = ftk::io::read_dh_csv(ftk::app::resolve_data_file(dh_path, argv[0]));
+  Eigen::VectorXd q = table.configuration();
+  if (!q_text.empty()) {
+    q = ftk::app::parse_degrees(q_text, "--q");
+    if (q.size() != table.dof())
+      throw ftk::app::UsageError("--q has " + std::to_string(q.size()) + " angles, but " +
+                                 dh_path + " has " + std::to_string(table.dof()) + " joints");
+  }
+  const ftk::Task task =
+      !task_text.empty() ? *ftk::parse_task(task_text) : table.task.value_or(ftk::Task::pose);
+
+  // The one dispatch from run time to compile time: task here, joint count in analyze_task.
+  const ftk::app::CsvRow row = ftk::dispatch_task(task, [&](auto task_tag) {
+    return ftk::analyze::analyze_task<decltype(task_tag)::value>(table, q);
+  });
+
+  std::cout << ftk::app::format_csv({row}) << std::flush;
+  if (!std::cout) throw ftk::app::OutputError("cannot write to standard output");
+  return ftk::app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return ftk::app::run_guarded("ftk_analyze", [&] { return run(argc, argv); });
+}

@@ -24,3 +24,9 @@ endif()
 if(FTK_HAVE_NLOPT)
   ftk_add_test_dir("nlopt/" ftk::nlopt)
 endif()
+
+# Packaging (install fixture, the three consumer projects) and the command-line tools.
+include(cmake/consumers.cmake)
+if(TARGET ftk_analyze)
+  include(apps/cli_tests.cmake)
+endif()
