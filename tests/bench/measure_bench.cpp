@@ -1,0 +1,74 @@
+// One full locked-joint measure of each baseline location (default options: 1° grid, seed
+// search for the other manifolds, boundaries bisected to 1e-4 rad), and the eq. 7 estimate of
+// the 8-joint arm. Report the median: --benchmark_repetitions is set per benchmark.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "ftk/io/dh_csv.hpp"
+#include "ftk/kinematics.hpp"
+#include "ftk/locked_joint.hpp"
+#include "ftk/range_estimate.hpp"
+
+namespace {
+
+template <int N>
+struct Location {
+  explicit Location(const char* file)
+      : table(ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + file)),
+        model(table),
+        q0(table.configuration()) {
+    ftk::Data<N> data(model);
+    ftk::forward_kinematics(model, data, q0);
+    x_d = data.tool;
+  }
+  ftk::DhTable table;
+  ftk::Model<N> model;
+  Eigen::Matrix<double, N, 1> q0;
+  Eigen::Isometry3d x_d;
+};
+
+template <ftk::Task T, int N>
+void locked_joint(benchmark::State& state, const char* file) {
+  const Location<N> loc(file);
+  double size = 0;
+  long solves = 0;
+  for (auto _ : state) {
+    const auto r = ftk::locked_joint_measure<T, N>(loc.model, loc.x_d, {loc.q0});
+    size = r.size;
+    solves = r.solves;
+    benchmark::DoNotOptimize(size);
+  }
+  state.counters["size"] = size;
+  state.counters["solves"] = static_cast<double>(solves);
+}
+
+template <ftk::Task T, int N>
+void eq7(benchmark::State& state, const char* file) {
+  const Location<N> loc(file);
+  double size = 0;
+  for (auto _ : state) {
+    const auto r = ftk::estimate_ranges<T, N>(loc.model, loc.x_d, loc.q0);
+    size = r.size;
+    benchmark::DoNotOptimize(size);
+  }
+  state.counters["size"] = size;
+}
+
+void configure(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+}
+
+void BM_LockedJoint_4dof(benchmark::State& s) {
+  locked_joint<ftk::Task::position, 4>(s, "4dof.csv");
+}
+void BM_LockedJoint_Pa10(benchmark::State& s) { locked_joint<ftk::Task::pose, 7>(s, "pa10.csv"); }
+void BM_LockedJoint_8dof(benchmark::State& s) { locked_joint<ftk::Task::pose, 8>(s, "8dof.csv"); }
+void BM_Eq7_8dof(benchmark::State& s) { eq7<ftk::Task::pose, 8>(s, "8dof.csv"); }
+
+}  // namespace
+
+BENCHMARK(BM_LockedJoint_4dof)->Apply(configure);
+BENCHMARK(BM_LockedJoint_Pa10)->Apply(configure);
+BENCHMARK(BM_LockedJoint_8dof)->Apply(configure);
+BENCHMARK(BM_Eq7_8dof)->Apply(configure);

@@ -1,0 +1,195 @@
+// eq. 7 range estimate (DESIGN.md §3): a lower bound on the locked-joint measure, the stall at
+// an exactly singular start, determinism and degenerate input.
+#include "ftk/range_estimate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ftk/io/dh_csv.hpp"
+#include "ftk/kinematics.hpp"
+#include "ftk/locked_joint.hpp"
+
+namespace ftk {
+namespace {
+
+template <int N>
+using Vec = Eigen::Matrix<double, N, 1>;
+
+DhTable baseline(const std::string& name) {
+  return io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
+}
+
+template <int N>
+Eigen::Isometry3d fk(const Model<N>& model, const Vec<N>& q) {
+  Data<N> data(model);
+  forward_kinematics(model, data, q);
+  return data.tool;
+}
+
+void expect_clean(const RangeEstimate& r, int n) {
+  ASSERT_EQ(r.ranges.size(), n);
+  ASSERT_EQ(static_cast<int>(r.sets.size()), n);
+  EXPECT_TRUE(std::isfinite(r.size));
+  EXPECT_TRUE(r.ranges.allFinite());
+  for (int i = 0; i < n; ++i) {
+    EXPECT_GE(r.ranges[i], 0);
+    EXPECT_LE(r.ranges[i], kTwoPi + 1e-12);
+  }
+  EXPECT_NEAR(r.size, r.ranges.sum(), 1e-12);
+}
+
+/// eq. 7 ⊆ locked-joint, per joint. The slack covers gaps narrower than one eq. 7 step that a
+/// step can jump (the PA-10's joint 2 misses θ2 = π by 1.7e-5 m: a 2.6e-4 rad gap).
+template <Task T, int N>
+void expect_lower_bound(const char* file, const RangeEstimateOptions& options = {}) {
+  SCOPED_TRACE(file);
+  const DhTable table = baseline(file);
+  const Model<N> model(table);
+  const Vec<N> q0 = table.configuration();
+  const Eigen::Isometry3d x_d = fk(model, q0);
+  const RangeEstimate e = estimate_ranges<T, N>(model, x_d, q0, options);
+  expect_clean(e, model.dof());
+  EXPECT_EQ(e.status, RangeEstimateStatus::ok);
+  const auto l = locked_joint_measure<T, N>(model, x_d, {q0});
+  for (int i = 0; i < model.dof(); ++i) {
+    EXPECT_LE(e.ranges[i], l.ranges[i] + 1e-3) << "joint " << i + 1;
+    // Set inclusion, sampled: every visited angle is a reachable locked angle.
+    for (const auto& [a, b] : e.sets[i].arcs())
+      for (int k = 0; k <= 20; ++k) {
+        const double x = a + (b - a) * k / 20.0;
+        EXPECT_TRUE(l.sets[i].contains(x, 1e-3)) << "joint " << i + 1 << " at " << x;
+      }
+  }
+  EXPECT_LE(e.size, l.size + 1e-3 * model.dof());
+}
+
+TEST(RangeEstimate, LowerBoundOnTheFourJointArm) {
+  expect_lower_bound<Task::position, 4>("4dof.csv");
+}
+TEST(RangeEstimate, LowerBoundOnThePa10) { expect_lower_bound<Task::pose, 7>("pa10.csv"); }
+TEST(RangeEstimate, LowerBoundOnTheEightJointArm) {
+  expect_lower_bound<Task::pose, 8>("8dof.csv");
+  RangeEstimateOptions all;
+  all.all_joints = true;
+  expect_lower_bound<Task::pose, 8>("8dof.csv", all);
+}
+
+TEST(RangeEstimate, FourJointArmRedundancyOneFollowsTheWholeLoop) {
+  // With redundancy 1 the null space is the manifold's tangent: eq. 7 walks the table θ's
+  // loop to both extremes of every joint (DESIGN.md §4: 11.96 = 2π, 1.37, 2.22, 2.09).
+  const DhTable table = baseline("4dof.csv");
+  const Model<4> model(table);
+  const Vec<4> q0 = table.configuration();
+  const RangeEstimate e = estimate_ranges<Task::position, 4>(model, fk(model, q0), q0);
+  const std::vector<double> want = {kTwoPi, 1.37, 2.22, 2.09};
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(e.ranges[i], want[i], 0.05) << "joint " << i + 1;
+}
+
+TEST(RangeEstimate, StallsAtTheExactlySingularEightJointStart) {
+  // The 8-joint table θ lies on a 2-D sheet of singular solutions (θ2 = θ7 = 0: shoulder and
+  // wrist both aligned). Started there without perturbation, eq. 7 never leaves the sheet:
+  // joints 2 and 7 do not move and joints 4 and 5 keep one arc each (DESIGN.md: about 29.3).
+  const DhTable table = baseline("8dof.csv");
+  const Model<8> model(table);
+  const Vec<8> q0 = table.configuration();
+  const Eigen::Isometry3d x_d = fk(model, q0);
+  RangeEstimateOptions plain;
+  plain.perturbed_starts = 0;
+  const RangeEstimate stalled = estimate_ranges<Task::pose, 8>(model, x_d, q0, plain);
+  expect_clean(stalled, 8);
+  EXPECT_EQ(stalled.starts, 1);
+  EXPECT_NEAR(stalled.size, 29.3, 0.2);
+  EXPECT_LT(stalled.ranges[1], 1e-6);
+  EXPECT_LT(stalled.ranges[6], 1e-6);
+
+  const RangeEstimate perturbed = estimate_ranges<Task::pose, 8>(model, x_d, q0);
+  expect_clean(perturbed, 8);
+  EXPECT_EQ(perturbed.starts, 5);
+  EXPECT_GT(perturbed.size, stalled.size + 5);
+  EXPECT_GT(perturbed.ranges[1], 3.5);  // locked-joint: 3.93
+  EXPECT_GT(perturbed.ranges[6], 4.0);  // locked-joint: 4.47
+}
+
+TEST(RangeEstimate, SameSeedSameResult) {
+  const DhTable table = baseline("8dof.csv");
+  const Model<8> model(table);
+  const Vec<8> q0 = table.configuration();
+  const Eigen::Isometry3d x_d = fk(model, q0);
+  RangeEstimateOptions options;
+  options.seed = 9;
+  const RangeEstimate a = estimate_ranges<Task::pose, 8>(model, x_d, q0, options);
+  const RangeEstimate b = estimate_ranges<Task::pose, 8>(model, x_d, q0, options);
+  EXPECT_EQ(a.steps, b.steps);
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(a.ranges[i], b.ranges[i]);
+    EXPECT_EQ(a.sets[i].arcs(), b.sets[i].arcs());
+  }
+}
+
+TEST(RangeEstimate, FixedAndDynamicSizesAgree) {
+  const DhTable table = baseline("4dof.csv");
+  const Vec<4> q0 = table.configuration();
+  const Model<4> fixed_model(table);
+  const ModelX dyn_model(table);
+  const Eigen::Isometry3d x_d = fk(fixed_model, q0);
+  const RangeEstimate f = estimate_ranges<Task::position, 4>(fixed_model, x_d, q0);
+  const RangeEstimate d =
+      estimate_ranges<Task::position, Eigen::Dynamic>(dyn_model, x_d, Eigen::VectorXd(q0));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(f.ranges[i], d.ranges[i], 1e-6);
+}
+
+TEST(RangeEstimate, DegenerateInputs) {
+  const DhTable table = baseline("8dof.csv");
+  const Model<8> model(table);
+  const Vec<8> q0 = table.configuration();
+  // Unreachable: no start reaches x_d.
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() << 5, 0, 0;
+  const RangeEstimate u = estimate_ranges<Task::pose, 8>(model, far, q0);
+  expect_clean(u, 8);
+  EXPECT_EQ(u.status, RangeEstimateStatus::no_start);
+  EXPECT_EQ(u.size, 0);
+  // NaN location or start.
+  Eigen::Isometry3d nan_x = fk(model, q0);
+  nan_x.translation().y() = std::nan("");
+  const RangeEstimate n = estimate_ranges<Task::pose, 8>(model, nan_x, q0);
+  expect_clean(n, 8);
+  EXPECT_EQ(n.status, RangeEstimateStatus::invalid_input);
+  Vec<8> nan_q = q0;
+  nan_q[0] = std::nan("");
+  const RangeEstimate nq = estimate_ranges<Task::pose, 8>(model, fk(model, q0), nan_q);
+  EXPECT_EQ(nq.status, RangeEstimateStatus::invalid_input);
+  EXPECT_EQ(nq.size, 0);
+  // Wrong size.
+  const ModelX dyn(table);
+  const Eigen::VectorXd three = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(estimate_ranges<Task::pose>(dyn, fk(model, q0), three),
+               InvalidArgument);
+}
+
+TEST(RangeEstimate, ZeroLengthLinksDoNotHang) {
+  // J = 0 everywhere: every configuration reaches the origin and eq. 7 has no null space
+  // information to follow; it must still stop, with finite output.
+  DhTable table;
+  for (double alpha : {90.0, -90.0, 90.0, 0.0, 90.0}) {
+    DhRow r;
+    r.alpha = deg_to_rad(alpha);
+    table.rows.push_back(r);
+  }
+  const Model<5> model(table);
+  const Vec<5> q0 = Vec<5>::Constant(0.2);
+  const RangeEstimate e = estimate_ranges<Task::position, 5>(model, fk(model, q0), q0);
+  expect_clean(e, 5);
+  EXPECT_EQ(e.status, RangeEstimateStatus::ok);
+  Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+  away.translation() << 0, 0, 1;
+  const RangeEstimate a = estimate_ranges<Task::position, 5>(model, away, q0);
+  expect_clean(a, 5);
+  EXPECT_EQ(a.status, RangeEstimateStatus::no_start);
+}
+
+}  // namespace
+}  // namespace ftk
