@@ -1,6 +1,8 @@
 // One full locked-joint measure of each baseline location (default options: 1° grid, seed
 // search for the other manifolds, boundaries bisected to 1e-4 rad), and the eq. 7 estimate of
-// the 8-joint arm. Report the median: --benchmark_repetitions is set per benchmark.
+// the 8-joint arm. Each runs 5 repetitions and reports mean and median.
+// DoNotOptimize takes the const result: benchmark 1.7.1's non-const overload ("+m,r") lets GCC
+// hand a double through a general register and corrupts it.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -35,9 +37,9 @@ void locked_joint(benchmark::State& state, const char* file) {
   long solves = 0;
   for (auto _ : state) {
     const auto r = ftk::locked_joint_measure<T, N>(loc.model, loc.x_d, {loc.q0});
+    benchmark::DoNotOptimize(r);
     size = r.size;
     solves = r.solves;
-    benchmark::DoNotOptimize(size);
   }
   state.counters["size"] = size;
   state.counters["solves"] = static_cast<double>(solves);
@@ -49,8 +51,8 @@ void eq7(benchmark::State& state, const char* file) {
   double size = 0;
   for (auto _ : state) {
     const auto r = ftk::estimate_ranges<T, N>(loc.model, loc.x_d, loc.q0);
+    benchmark::DoNotOptimize(r);
     size = r.size;
-    benchmark::DoNotOptimize(size);
   }
   state.counters["size"] = size;
 }
