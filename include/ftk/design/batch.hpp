@@ -1,0 +1,102 @@
+// Many designs from one baseline: `restarts` independent seeded runs of a backend on `threads`
+// workers. Results are ordered by restart index and each restart's seed is derived from the
+// base seed and its index, so the output does not depend on the number of threads (only a
+// time limit can make it depend on timing). Near-duplicate designs are reported once.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "ftk/design/coordinate_ascent.hpp"
+#include "ftk/design/design_space.hpp"
+#include "ftk/random.hpp"
+
+namespace ftk::design {
+
+struct BatchOptions {
+  int restarts = 1;
+  int threads = 1;
+  double duplicate_tolerance = 1e-3;  ///< designs closer than this in every entry of p are one
+  /// Called (under a lock) after each restart: restarts done, best size so far.
+  std::function<void(int, double)> progress;
+};
+
+struct BatchDesign {
+  int restart = 0;
+  std::uint64_t seed = 0;
+  DesignResult result;
+};
+
+/// The seed of restart k.
+inline std::uint64_t restart_seed(std::uint64_t seed, int k) {
+  return k == 0 ? seed : Random::derive(seed, static_cast<std::uint64_t>(k));
+}
+
+/// True when two designs have the same parameters to `tol` (twists compared on the circle).
+inline bool same_design(const DhTable& x, const DhTable& y, double tol) {
+  if (x.dof() != y.dof()) return false;
+  for (int i = 0; i < x.dof(); ++i) {
+    if (std::abs(x.rows[i].a - y.rows[i].a) > tol || std::abs(x.rows[i].d - y.rows[i].d) > tol ||
+        std::abs(angle_diff(x.rows[i].alpha, y.rows[i].alpha)) > tol)
+      return false;
+  }
+  return true;
+}
+
+/// Runs `restarts` designs. make_backend(baseline_for_restart, options_for_restart) returns an
+/// object with DesignResult run(). Restart 0 starts at the baseline's own configuration, the
+/// others at a seeded random one.
+template <typename MakeBackend>
+std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions& options,
+                                   const BatchOptions& batch, MakeBackend make_backend) {
+  const int restarts = std::max(0, batch.restarts);
+  std::vector<BatchDesign> out(restarts);
+  std::atomic<int> next{0};
+  std::mutex lock;
+  int done = 0;
+  double best = 0;
+  const auto worker = [&] {
+    for (int k = next++; k < restarts; k = next++) {
+      DesignOptions o = options;
+      o.seed = restart_seed(options.seed, k);
+      DhTable start = baseline;
+      if (k > 0) {
+        Random rng(Random::derive(o.seed, 0x57A7));
+        for (DhRow& r : start.rows) r.theta = rng.uniform(-kPi, kPi);
+      }
+      BatchDesign d;
+      d.restart = k;
+      d.seed = o.seed;
+      d.result = make_backend(start, o).run();
+      std::lock_guard<std::mutex> guard(lock);
+      out[k] = std::move(d);
+      ++done;
+      best = std::max(best, out[k].result.size);
+      if (batch.progress) batch.progress(done, best);
+    }
+  };
+  const int threads = std::clamp(batch.threads, 1, std::max(1, restarts));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  // Near-duplicates once: the first restart that found a design keeps it.
+  std::vector<BatchDesign> unique;
+  for (BatchDesign& d : out) {
+    bool dup = false;
+    for (const BatchDesign& u : unique)
+      dup = dup || (u.result.status == d.result.status &&
+                    same_design(u.result.table, d.result.table, batch.duplicate_tolerance));
+    if (!dup) unique.push_back(std::move(d));
+  }
+  return unique;
+}
+
+}  // namespace ftk::design
