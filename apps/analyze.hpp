@@ -18,6 +18,12 @@
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/task.hpp"
+#include "ftk/io/atomic_file.hpp"
+#include "ftk/random.hpp"
+#include "ftk/singularity.hpp"
+#include "ftk/size_measure.hpp"
+#include <cstdint>
+#include <iostream>
 
 namespace ftk::analyze {
 
@@ -38,19 +44,73 @@ inline Eigen::Quaterniond canonical_quaternion(const Eigen::Matrix3d& R) {
   return q;
 }
 
+/// What the full form of ftk_analyze measures beyond the kinematics.
+struct Options {
+  bool measure = true;          ///< the manifold columns (size, ranges, ...)
+  SizeOptions size;             ///< tracer, locked-joint sweep, eq. 7
+  std::string trace_path;       ///< --trace FILE: every sample, for plotting
+  int find_max = 0;             ///< --find-max: this many seeded random singular locations
+  std::uint64_t seed = 1;
+};
+
+/// Samples of a traced manifold as CSV: manifold,branch,s,theta_1..theta_n [deg],cond.
+inline std::string format_trace(const ManifoldMeasure& m, int n) {
+  std::string s = "manifold,branch,s";
+  for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1);
+  s += ",cond\n";
+  for (const TraceSample& t : m.samples) {
+    s += std::to_string(t.manifold + 1) + "," + std::to_string(t.branch + 1) + "," +
+         io::format_double(t.s);
+    for (int i = 0; i < n; ++i) s += "," + io::format_angle_deg(wrap_angle(t.theta[i]));
+    s += "," + (std::isfinite(t.cond) ? io::format_double(t.cond) : std::string("inf"));
+    s += "\n";
+  }
+  return s;
+}
+
 /// Everything ftk_analyze measures for a robot of N joints in task space T, at joint
-/// configuration q_in [rad]: dof, task, tool position [m], tool quaternion, σ_1 ≥ … ≥ σ_k.
+/// configuration q_in [rad]: dof, task, tool position [m], tool quaternion, σ_1 ≥ … ≥ σ_k, and
+/// (unless options.measure is off) the size of the manifolds of that location.
 template <int N, Task T>
-CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in) {
+CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in, const Options& options) {
   const Model<N> model(table);
   Data<N> data(model);
-  const Eigen::Matrix<double, N, 1> q = q_in;
+  Eigen::Matrix<double, N, 1> q = q_in;
+  const int n = model.dof();
+  constexpr int m = TaskTraits<T>::m;
+
+  SizeOptions size_options = options.size;
+  size_options.manifolds.trace.record_samples = !options.trace_path.empty();
+  SizeReport report;
+  if (options.measure && options.find_max > 0 && n > m) {
+    // The largest manifold anywhere: drive to singularities from seeded random starts,
+    // measure each location, keep the best (DESIGN.md §4, 4-joint row).
+    SingularityFinder<T, N> finder(model);
+    Random rng(Random::derive(options.seed, 0xF1));
+    SizeOptions screen = size_options;
+    screen.manifolds.trace.record_samples = false;
+    if (n - m >= 2) screen.method = SizeMethod::eq7;  // cheap screening, locked for the winner
+    double best = -1;
+    Eigen::Matrix<double, N, 1> best_q = q;
+    for (int k = 0; k < options.find_max; ++k) {
+      Eigen::Matrix<double, N, 1> start = rng.configuration<N>(n);
+      if (!finder.drive(start).converged()) continue;
+      for (int i = 0; i < n; ++i) start[i] = wrap_angle(start[i]);
+      const SizeReport r = measure_size<T, N>(model, start, screen);
+      if (r.size > best) {
+        best = r.size;
+        best_q = start;
+      }
+    }
+    q = best_q;
+  }
   compute_kinematics(model, data, q);
-  JacobianSvd<T, N> svd(model.dof());
+  JacobianSvd<T, N> svd(n);
   svd.compute(data);
+  if (options.measure) report = measure_size<T, N>(model, q, size_options);
 
   CsvRow row;
-  add(row, "dof", std::to_string(model.dof()));
+  add(row, "dof", std::to_string(n));
   add(row, "task", to_string(T));
   const Eigen::Vector3d p = data.tool.translation();
   add(row, "x", p.x());
@@ -63,22 +123,51 @@ CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in) {
   add(row, "qz", quat.z());
   for (int j = 0; j < svd.rank_capacity(); ++j)
     add(row, "sigma_" + std::to_string(j + 1), svd.sigma()[j]);
+  if (!options.measure) return row;
+
+  if (n <= m)
+    std::cerr << "ftk_analyze: the task is not redundant (n = " << n << " <= m = " << m
+              << "): its manifolds are isolated points, so the ranges and the size are 0\n";
+  const auto number = [](double v) {
+    return std::isfinite(v) ? io::format_double(v) : std::string(v > 0 ? "inf" : "-inf");
+  };
+  add(row, "size", report.size);
+  add(row, "optimal_size", report.optimal_size);
+  add(row, "fraction", report.fraction());
+  add(row, "manifolds", std::to_string(report.manifolds));
+  add(row, "singular_points", std::to_string(report.singular_points));
+  add(row, "min_cond", number(report.min_cond));
+  add(row, "frac_cond_below", report.frac_cond_below);
+  for (int i = 0; i < n; ++i) add(row, "range_" + std::to_string(i + 1), report.ranges[i]);
+  if (report.size_locked) add(row, "size_locked", *report.size_locked);
+  if (report.size_eq7) add(row, "size_eq7", *report.size_eq7);
+  for (int i = 0; i < n; ++i)
+    add(row, "theta_" + std::to_string(i + 1), io::format_angle_deg(q[i]));
+  if (!report.complete)
+    std::cerr << "ftk_analyze: a budget cut the measure short; the size is a lower bound\n";
+
+  if (!options.trace_path.empty())
+    io::write_file_atomically(options.trace_path, format_trace(report.traced, n));
   return row;
 }
 
-/// analyze<N, T> for the table's joint count: the fixed-size instantiation for 1…10 joints.
+/// analyze<N, T> for the table's joint count (app::dispatch_tool_dof).
 template <Task T>
-CsvRow analyze_task(const DhTable& table, const Eigen::VectorXd& q) {
-  return dispatch_dof(table.dof(), [&](auto dof) {
+CsvRow analyze_task(const DhTable& table, const Eigen::VectorXd& q, const Options& options) {
+  return app::dispatch_tool_dof<T>(table.dof(), [&](auto dof) {
     constexpr int N = decltype(dof)::value;
-    return analyze<N, T>(table, q);
+    return analyze<N, T>(table, q, options);
   });
 }
 
 // Compiled in ftk_analyze_<task>.cpp.
-extern template CsvRow analyze_task<Task::position>(const DhTable&, const Eigen::VectorXd&);
-extern template CsvRow analyze_task<Task::pose>(const DhTable&, const Eigen::VectorXd&);
-extern template CsvRow analyze_task<Task::orientation>(const DhTable&, const Eigen::VectorXd&);
-extern template CsvRow analyze_task<Task::planar>(const DhTable&, const Eigen::VectorXd&);
+extern template CsvRow analyze_task<Task::position>(const DhTable&, const Eigen::VectorXd&,
+                                                    const Options&);
+extern template CsvRow analyze_task<Task::pose>(const DhTable&, const Eigen::VectorXd&,
+                                                const Options&);
+extern template CsvRow analyze_task<Task::orientation>(const DhTable&, const Eigen::VectorXd&,
+                                                       const Options&);
+extern template CsvRow analyze_task<Task::planar>(const DhTable&, const Eigen::VectorXd&,
+                                                  const Options&);
 
 }  // namespace ftk::analyze

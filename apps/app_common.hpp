@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "ftk/dh_table.hpp"
+#include "ftk/dispatch.hpp"
+#include "ftk/task.hpp"
 #include "ftk/error.hpp"
 #include "ftk/io/number_format.hpp"
 
@@ -163,6 +165,31 @@ int run_guarded(const char* tool, Body&& body) {
     std::cerr << tool << ": internal error\n";
     return kExitInternal;
   }
+}
+
+}  // namespace ftk::app
+
+namespace ftk::app {
+
+/// The tools' dispatch from the run-time joint count to a compile-time one: the fixed-size
+/// instantiation for the arms ftk designs — redundancy 1 to 3 of the position and pose tasks
+/// (4–6 and 7–9 joints) — and the Eigen::Dynamic one for every other count and for the
+/// orientation and planar tasks. Every (task, size) pair instantiates the tracer, the
+/// locked-joint sweep, eq. 7 and the designer (~40 s of compile time each), so instantiating
+/// all 1…10 for every task would cost the build ~1 h for sizes no design uses; the library
+/// itself dispatches 1…10 (ftk::dispatch_dof) for code that wants it.
+template <Task T, typename F>
+decltype(auto) dispatch_tool_dof(int n, F&& f) {
+  constexpr int m = TaskTraits<T>::m;
+  if constexpr (T == Task::position || T == Task::pose) {
+    switch (n - m) {
+      case 1: return f(DofTag<m + 1>{});
+      case 2: return f(DofTag<m + 2>{});
+      case 3: return f(DofTag<m + 3>{});
+      default: break;
+    }
+  }
+  return f(DofTag<Eigen::Dynamic>{});
 }
 
 }  // namespace ftk::app

@@ -43,6 +43,41 @@ int run(int argc, char** argv) {
                  "default: the file's '# task:' line, else pose")
       ->check(CLI::IsMember({"position", "pose", "orientation", "planar"}))
       ->type_name("TASK");
+  ftk::analyze::Options options;
+  bool kinematics_only = false, verify_locked = false;
+  double locked_step_deg = 1.0, cond_threshold = 10;
+  unsigned long long seed = 1;
+  int ik_starts = 32;
+  std::string trace_path;
+  int find_max = 0;
+  app.add_flag("--kinematics-only", kinematics_only,
+               "Only the first form's columns (pose and singular values), no manifold measure");
+  app.add_option("--seed", seed, "Seed of every random choice (same input and seed: same row)")
+      ->capture_default_str();
+  app.add_option("--ik-starts", ik_starts,
+                 "Random IK starts looking for further manifolds of the location")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  app.add_flag("--verify-locked", verify_locked,
+               "Redundancy 1: also run the locked-joint measure (column size_locked)");
+  app.add_option("--locked-step", locked_step_deg, "Resolution of the locked-joint sweep [deg]")
+      ->check(CLI::Range(0.01, 45.0))
+      ->capture_default_str();
+  app.add_option("--cond-threshold", cond_threshold,
+                 "Condition number below which arc length counts in frac_cond_below")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--trace", trace_path,
+                 "Write every traced sample as CSV (manifold,branch,s,theta_1..n [deg],cond)")
+      ->type_name("FILE");
+  bool find_max_flag = false;
+  app.add_flag("--find-max", find_max_flag,
+               "Search the workspace for the largest manifold (drive to singularities from "
+               "--find-max-starts seeded random starts, measure each) and report that location");
+  find_max = 1000;
+  app.add_option("--find-max-starts", find_max, "Random starts of --find-max")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
   app.footer(ftk::app::kExitCodeHelp);
 
   try {
@@ -64,8 +99,20 @@ int run(int argc, char** argv) {
       !task_text.empty() ? *ftk::parse_task(task_text) : table.task.value_or(ftk::Task::pose);
 
   // The one dispatch from run time to compile time: task here, joint count in analyze_task.
+  if (!find_max_flag) find_max = 0;
+  options.measure = !kinematics_only;
+  options.seed = seed;
+  options.find_max = find_max;
+  options.trace_path = trace_path;
+  options.size.verify_locked = verify_locked;
+  options.size.manifolds.ik_starts = ik_starts;
+  options.size.manifolds.seed = seed;
+  options.size.manifolds.trace.cond_threshold = cond_threshold;
+  options.size.locked.step = ftk::deg_to_rad(locked_step_deg);
+  options.size.locked.seed = seed;
+  options.size.eq7.seed = seed;
   const ftk::app::CsvRow row = ftk::dispatch_task(task, [&](auto task_tag) {
-    return ftk::analyze::analyze_task<decltype(task_tag)::value>(table, q);
+    return ftk::analyze::analyze_task<decltype(task_tag)::value>(table, q, options);
   });
 
   std::cout << ftk::app::format_csv({row}) << std::flush;

@@ -133,6 +133,10 @@ SizeReport measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
     }
   }
   if (!std::isfinite(report.min_cond)) consider(q);
+  // A range of rounding-error size is a single angle: report it as 0.
+  for (int i = 0; i < n; ++i)
+    if (report.ranges[i] < 1e-9) report.ranges[i] = 0;
+  report.size = report.ranges.sum();
   return report;
 }
 

@@ -2,7 +2,7 @@
 #   WORKDIR         working directory (created, emptied of nothing; default: current)
 #   EXPECT_RC       expected exit code (default 0)
 #   EXPECT_STDOUT   regex stdout must match;  EXPECT_STDERR  regex stderr must match
-#   EXPECT_HEADER   exact first line of stdout (CSV header)
+#   EXPECT_HEADER   the first columns of stdout's CSV header, exactly
 #   EXPECT_VALUES   "|"-separated checks on the first data row: col=text, col<num, col>num,
 #                   col~lo:hi (lo <= value <= hi); numbers compare as doubles
 #   COPY            "src=dst" file copied before the run (e.g. a probe into an install tree)
@@ -53,8 +53,10 @@ if(DEFINED EXPECT_HEADER OR DEFINED EXPECT_VALUES)
   else()
     list(GET _lines 0 _header)
     list(GET _lines 1 _row)
-    if(DEFINED EXPECT_HEADER AND NOT _header STREQUAL EXPECT_HEADER)
-      string(APPEND _failures "header '${_header}', expected '${EXPECT_HEADER}'\n")
+    # The first form's columns come first, exactly; the manifold measure's columns follow.
+    if(DEFINED EXPECT_HEADER AND NOT _header STREQUAL EXPECT_HEADER
+       AND NOT _header MATCHES "^${EXPECT_HEADER},size,")
+      string(APPEND _failures "header '${_header}', expected '${EXPECT_HEADER}' first\n")
     endif()
     string(REPLACE "," ";" _names "${_header}")
     string(REPLACE "," ";" _values "${_row}")
