@@ -1,7 +1,10 @@
 // The SVD of the task Jacobian J (m × n) and what is built from it: singular values
 // σ_1 ≥ … ≥ σ_min(m,n), a null-space basis and projector N_J, the damped-least-squares inverse
 // J⁺_λ = Σ σ_j/(σ_j² + λ²) v_j u_jᵀ, and the condition number σ_1/σ_min(m,n).
-// Sized once; compute() does not allocate for fixed sizes, nor for dynamic ones after the first.
+// Sized once. For fixed sizes nothing here allocates, compute() included. For Eigen::Dynamic only
+// compute() does: Eigen 3.4's QR preconditioner (ColPivHouseholderQR of Jᵀ) makes a small heap
+// temporary per Householder step on every call; the rest never allocates after construction
+// (tests/jacobian_svd_test.cpp checks both).
 #pragma once
 
 #include <Eigen/Core>
