@@ -74,7 +74,7 @@ int run(int argc, char** argv) {
   app.add_flag("--find-max", find_max_flag,
                "Search the workspace for the largest manifold (drive to singularities from "
                "--find-max-starts seeded random starts, measure each) and report that location");
-  find_max = 1000;
+  find_max = 2000;
   app.add_option("--find-max-starts", find_max, "Random starts of --find-max")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
