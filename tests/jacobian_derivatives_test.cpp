@@ -80,7 +80,7 @@ template <Task T>
 Eigen::VectorXd task_singular_values(const ftk::ModelX& model, const Eigen::VectorXd& q) {
   const Eigen::MatrixXd J = library_jacobian(model, q)
                                 .middleRows(ftk::TaskTraits<T>::first_row, ftk::TaskTraits<T>::m);
-  return Eigen::BDCSVD<Eigen::MatrixXd>(J).singularValues();
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
 }
 
 // Distinct and away from zero, so each σ_j is a smooth function near q.

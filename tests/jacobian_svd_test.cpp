@@ -256,7 +256,7 @@ TEST(JacobianSvd, ConditionNumberMatchesAnIndependentSvd) {
     ftk::compute_kinematics(model, data, table.configuration());
     ftk::JacobianSvd<Task::position> svd(n);
     svd.compute(data);
-    const Eigen::VectorXd s = Eigen::BDCSVD<Eigen::MatrixXd>(data.J.topRows(3)).singularValues();
+    const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(data.J.topRows(3)).singularValues();
     EXPECT_EIGEN_NEAR(svd.sigma(), s, 1e-12) << "n = " << n;
     EXPECT_NEAR(svd.condition_number(), s[0] / s[s.size() - 1],
                 1e-9 * s[0] / s[s.size() - 1])
@@ -303,9 +303,9 @@ TEST(JacobianSvd, Pa10TableConfigurationHasTwoZeroSingularValues) {
   ASSERT_EQ(table.dof(), 7);
   const Eigen::VectorXd q = table.configuration();
 
-  // Independent: FD Jacobian of our own FK, then Eigen's BDCSVD.
+  // Independent: FD Jacobian of our own FK, then Eigen's JacobiSVD.
   const Eigen::MatrixXd J_fd = ftk_test::fd_geometric_jacobian(table, q);
-  const Eigen::VectorXd s_ref = Eigen::BDCSVD<Eigen::MatrixXd>(J_fd).singularValues();
+  const Eigen::VectorXd s_ref = Eigen::JacobiSVD<Eigen::MatrixXd>(J_fd).singularValues();
   ASSERT_EQ(s_ref.size(), 6);
   EXPECT_LT(s_ref[4], 1e-9) << s_ref.transpose();
   EXPECT_LT(s_ref[5], 1e-9) << s_ref.transpose();

@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 
+#include "support/baselines.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/random.hpp"
@@ -12,9 +13,7 @@
 
 namespace {
 
-ftk::DhTable baseline(const char* name) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 // Pose Jacobian by central differences: linear rows from the position, angular rows from
 // log(R(q + h e_k) R(q − h e_k)ᵀ) / 2h.
@@ -56,7 +55,7 @@ void drive_from_random_starts(const char* file, int rank, int expected_successes
     EXPECT_GE(r.rank_deficiency, rank);
     const Eigen::MatrixXd J = fd_jacobian(model, q).middleRows(ftk::TaskTraits<T>::first_row,
                                                                ftk::TaskTraits<T>::m);
-    const Eigen::VectorXd sigma = Eigen::BDCSVD<Eigen::MatrixXd>(J).singularValues();
+    const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues();
     // Finite differences carry ~1e-9 of error; the finder's own tolerance is 1e-10.
     EXPECT_LT(sigma[sigma.size() - rank] / sigma[0], 1e-7) << "start " << s;
   }

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "ftk/data.hpp"
+#include "ftk/dispatch.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/task.hpp"
 
@@ -22,8 +23,19 @@ template <Task T, int N = Eigen::Dynamic, typename Scalar = double>
 class JacobianSvd {
  public:
   static constexpr int m = TaskTraits<T>::m;
-  using TaskJacobian = Eigen::Matrix<Scalar, m, N>;
-  // A fixed-size JacobiSVD of a wide matrix cannot compute thin V: use full U and V.
+  /// The SVD works on a matrix whose sizes are run-time values: for a fixed N bounded at
+  /// compile time by 6 × max(N, kMaxFixedDof), so that its storage is inline and nothing
+  /// allocates; for Eigen::Dynamic a MatrixX. Every task and every fixed N ≤ kMaxFixedDof
+  /// therefore shares one JacobiSVD instantiation. JacobiSVD is by far the most expensive thing
+  /// in ftk to compile (~10 CPU-s per matrix type at -O3), and one type per exact m × N shape
+  /// multiplied that by every (task, joint count) a program uses; the kinematics benchmark
+  /// (PoseJacobianSvd) measures what the run-time sizes cost.
+  static constexpr int kMaxCols =
+      N == Eigen::Dynamic ? Eigen::Dynamic : (N > kMaxFixedDof ? N : kMaxFixedDof);
+  static constexpr int kMaxRows = N == Eigen::Dynamic ? Eigen::Dynamic : 6;
+  using TaskJacobian =
+      Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxRows, kMaxCols>;
+  // JacobiSVD of a matrix with compile-time bounds cannot compute thin U and V: use full ones.
   using Solver = Eigen::JacobiSVD<TaskJacobian>;
   using SingularValues = typename Solver::SingularValuesType;
   using JointVector = Eigen::Matrix<Scalar, N, 1>;
