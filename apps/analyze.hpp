@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app_common.hpp"
+#include "tool_shapes.hpp"
 #include "ftk/data.hpp"
 #include "ftk/dh_table.hpp"
 #include "ftk/dispatch.hpp"
@@ -85,7 +86,6 @@ CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in, const Options&
   if (options.measure && options.find_max > 0 && n > m) {
     // The largest manifold anywhere: drive to singularities from seeded random starts,
     // measure each location, keep the best (DESIGN.md §4, 4-joint row).
-    SingularityFinder<T, N> finder(model);
     Random rng(Random::derive(options.seed, 0xF1));
     SizeOptions screen = size_options;
     screen.manifolds.trace.record_samples = false;
@@ -94,7 +94,7 @@ CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in, const Options&
     Eigen::Matrix<double, N, 1> best_q = q;
     for (int k = 0; k < options.find_max; ++k) {
       Eigen::Matrix<double, N, 1> start = rng.configuration<N>(n);
-      if (!finder.drive(start).converged()) continue;
+      if (!drive_to_singularity<T, N>(model, start).converged()) continue;
       for (int i = 0; i < n; ++i) start[i] = wrap_angle(start[i]);
       const SizeReport r = measure_size<T, N>(model, start, screen);
       if (r.size > best) {

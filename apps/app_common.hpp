@@ -171,23 +171,22 @@ int run_guarded(const char* tool, Body&& body) {
 
 namespace ftk::app {
 
-/// The tools' dispatch from the run-time joint count to a compile-time one: the fixed-size
-/// instantiation for the arms ftk designs — redundancy 1 to 3 of the position and pose tasks
-/// (4–6 and 7–9 joints) — and the Eigen::Dynamic one for every other count and for the
-/// orientation and planar tasks. Every (task, size) pair instantiates the tracer, the
-/// locked-joint sweep, eq. 7 and the designer (~40 s of compile time each), so instantiating
-/// all 1…10 for every task would cost the build ~1 h for sizes no design uses; the library
-/// itself dispatches 1…10 (ftk::dispatch_dof) for code that wants it.
+/// The tools' dispatch from the run-time joint count to a compile-time one: a fixed-size
+/// instantiation for the shapes of the reference arms — the position task with 4 joints, the
+/// pose task with 7 and 8 (DESIGN.md §4) — and the Eigen::Dynamic one for every other count and
+/// for the orientation and planar tasks. Each (task, size) pair instantiates the tracer, the
+/// locked-joint sweep, eq. 7, the singularity drive and the designer, about 40 CPU-seconds of
+/// compile time per pair and per tool, so the tools keep to the shapes they are benchmarked on
+/// (tests/bench/manifold_bench.cpp reports the fixed/dynamic ratio). The library itself
+/// dispatches 1…kMaxFixedDof (ftk::dispatch_dof) for code that wants every size.
+/// tool_shapes.hpp lists the same shapes for the shared instantiations.
 template <Task T, typename F>
 decltype(auto) dispatch_tool_dof(int n, F&& f) {
-  constexpr int m = TaskTraits<T>::m;
-  if constexpr (T == Task::position || T == Task::pose) {
-    switch (n - m) {
-      case 1: return f(DofTag<m + 1>{});
-      case 2: return f(DofTag<m + 2>{});
-      case 3: return f(DofTag<m + 3>{});
-      default: break;
-    }
+  if constexpr (T == Task::position) {
+    if (n == 4) return f(DofTag<4>{});
+  } else if constexpr (T == Task::pose) {
+    if (n == 7) return f(DofTag<7>{});
+    if (n == 8) return f(DofTag<8>{});
   }
   return f(DofTag<Eigen::Dynamic>{});
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app_common.hpp"
+#include "tool_shapes.hpp"
 #include "ftk/design/batch.hpp"
 #include "ftk/design/coordinate_ascent.hpp"
 #include "ftk/dispatch.hpp"

@@ -119,7 +119,11 @@ int run(int argc, char** argv) {
   if (!ftk::Model<>(table).all_revolute()) throw ftk::InvalidArgument(source + ": ftk_design needs revolute joints only");
   if (backend != "coordinate") {
 #ifdef FTK_HAVE_NLOPT
-    ftk::design::parse_backend(backend);  // throws on an unknown algorithm
+    try {
+      ftk::design::parse_backend(backend);
+    } catch (const ftk::InvalidArgument& e) {
+      throw ftk::app::UsageError(std::string("--backend: ") + e.what());
+    }
 #else
     if (backend.rfind("nlopt:", 0) == 0)
       throw ftk::app::UsageError("--backend " + backend + ": this ftk_design was built without NLopt");

@@ -146,4 +146,14 @@ class SingularityFinder {
   bool use_product_ = false;
 };
 
+/// One drive from q (overwritten with the configuration reached): SingularityFinder<T, N>'s
+/// drive as a single non-inline function, so that a program can compile it once per shape
+/// (explicit instantiation) for all its translation units.
+template <Task T, int N>
+SingularityResult drive_to_singularity(const Model<N>& model, Eigen::Matrix<double, N, 1>& q,
+                                       const SingularityOptions& options = {}) {
+  SingularityFinder<T, N> finder(model, options);
+  return finder.drive(q);
+}
+
 }  // namespace ftk
