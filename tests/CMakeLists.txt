@@ -1,19 +1,56 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file tests/*_test.cpp (and tests/urdf/*_test.cpp, tests/nlopt/*_test.cpp
-# when those optional targets exist).
+# Unit-test executables. Files that instantiate the same (task, joint count) code are compiled
+# together, as one unity translation unit, so that what they share (tracers, locked-joint
+# sweeps, IK of the same shapes) is instantiated once instead of once per file. Every other tests/*_test.cpp (and tests/urdf/, tests/nlopt/ when those optional
+# targets exist) is an executable of its own; so are the files that must be: angle_set_test
+# (libstdc++ debug mode) and jacobian_svd_test (EIGEN_RUNTIME_NO_MALLOC), whose macros change
+# the headers for the whole translation unit.
+if(FTK_BUILD_UNIT_TESTS)
+set(_ftk_test_groups
+  core_tests "dh_csv_test,dispatch_test,jacobian_derivatives_test,kinematics_test"
+  measure_tests "singularity_test,manifold_tracer_test,locked_joint_test,range_estimate_test,measure_agreement_test,design_test")
+
+function(ftk_add_test_executable name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  add_executable(${name} ${arg_SOURCES})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ftk::ftk GTest::gtest_main ftk_warnings ${arg_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    FTK_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    FTK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  list(LENGTH arg_SOURCES _count)
+  if(_count GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+set(_grouped "")
+list(LENGTH _ftk_test_groups _n)
+math(EXPR _last "${_n} - 1")
+foreach(i RANGE 0 ${_last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET _ftk_test_groups ${i} _name)
+  list(GET _ftk_test_groups ${j} _members)
+  string(REPLACE "," ";" _members "${_members}")
+  set(_srcs "")
+  foreach(m IN LISTS _members)
+    list(APPEND _srcs "${CMAKE_CURRENT_SOURCE_DIR}/${m}.cpp")
+  endforeach()
+  list(APPEND _grouped ${_srcs})
+  ftk_add_test_executable(${_name} SOURCES ${_srcs})
+endforeach()
+
 function(ftk_add_test_dir dir)
   file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}*_test.cpp")
   foreach(src IN LISTS _srcs)
+    if(src IN_LIST _grouped)
+      continue()
+    endif()
     get_filename_component(name "${src}" NAME_WE)
-    add_executable(${name} "${src}")
-    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_link_libraries(${name} PRIVATE ftk::ftk GTest::gtest_main ftk_warnings ${ARGN})
-    target_compile_definitions(${name} PRIVATE
-      FTK_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-      FTK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+    ftk_add_test_executable(${name} SOURCES "${src}" LIBS ${ARGN})
   endforeach()
 endfunction()
 
@@ -23,6 +60,7 @@ if(FTK_HAVE_URDF)
 endif()
 if(FTK_HAVE_NLOPT)
   ftk_add_test_dir("nlopt/" ftk::nlopt)
+endif()
 endif()
 
 # Packaging (install fixture, the three consumer projects) and the command-line tools.

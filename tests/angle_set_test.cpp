@@ -1,5 +1,11 @@
 // AngleSet (angle_set.hpp): exact measures by hand, and random unions of arcs against a fine
 // brute-force grid on the circle.
+//
+// Built in libstdc++'s debug mode, so that AngleSet's own vector handling is checked too (index
+// bounds in normalize(), and the self-insert that `s.merge(s)` would otherwise do silently).
+// Nothing here passes a standard container across the GoogleTest boundary. (Other standard
+// libraries ignore the macro.)
+#define _GLIBCXX_DEBUG 1
 #include <gtest/gtest.h>
 
 #include <cmath>

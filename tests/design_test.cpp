@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "support/baselines.hpp"
 #include "ftk/design/batch.hpp"
 #include "ftk/design/coordinate_ascent.hpp"
 #include "ftk/design/design_space.hpp"
@@ -17,9 +18,7 @@ using ftk::kTwoPi;
 using ftk::design::DesignSpace;
 using ftk::design::Kind;
 
-ftk::DhTable baseline(const char* name) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 TEST(DesignSpace, VectorLayoutAndRoundTrip) {
   const ftk::DhTable t = baseline("4dof.csv");
@@ -86,6 +85,42 @@ ftk::design::DesignOptions quick_options() {
   o.measure.manifolds.ik_starts = 8;
   o.max_evaluations = 3000;
   return o;
+}
+
+// A planar arm (every α = 0, every d = 0) asked for a spatial position task has a rank-2
+// Jacobian everywhere: every configuration is "singular" and its manifolds can cover every
+// circle, a size of n·2π with no fault tolerance at all. The objective must refuse it, and must
+// still take the same arm once one twist makes it spatial.
+TEST(SizeObjective, RejectsDesignsThatAreSingularEverywhere) {
+  ftk::DhTable planar = baseline("4dof.csv");
+  for (ftk::DhRow& r : planar.rows) {
+    r.a = 1;
+    r.d = 0;
+    r.alpha = 0;
+  }
+  const DesignSpace space(4);
+  const ftk::design::DesignOptions o = quick_options();
+  const ftk::design::SizeObjective<ftk::Task::position, 4> objective(planar, space, o.measure,
+                                                                     o.singular);
+  ftk::design::Evaluation<4> e;
+  const Eigen::VectorXd p = space.to_vector(planar);
+  EXPECT_FALSE(objective.evaluate(p, Eigen::Vector4d(0.3, -0.2, 0.5, 0.1), e));
+  EXPECT_TRUE(e.degenerate);
+  using Position4 = ftk::design::SizeObjective<ftk::Task::position, 4>;
+  using Pose7 = ftk::design::SizeObjective<ftk::Task::pose, 7>;
+  EXPECT_FALSE(Position4::full_generic_rank(ftk::Model<4>(planar)));
+
+  ftk::DhTable spatial = planar;
+  spatial.rows[1].alpha = kPi / 2;
+  EXPECT_TRUE(Position4::full_generic_rank(ftk::Model<4>(spatial)));
+  EXPECT_TRUE(Position4::full_generic_rank(ftk::Model<4>(baseline("4dof.csv"))));
+  // The pose task with a spherical-wrist 7-joint arm: full rank 6; with its wrist axes all
+  // parallel to the shoulder's (every α = 0) it is a planar arm again: rank 3.
+  const ftk::DhTable pa10 = baseline("pa10.csv");
+  EXPECT_TRUE(Pose7::full_generic_rank(ftk::Model<7>(pa10)));
+  ftk::DhTable flat = pa10;
+  for (ftk::DhRow& r : flat.rows) r.alpha = 0;
+  EXPECT_FALSE(Pose7::full_generic_rank(ftk::Model<7>(flat)));
 }
 
 TEST(CoordinateAscent, FourJointBaselineReachesTheOptimum) {

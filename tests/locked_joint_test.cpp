@@ -1,5 +1,6 @@
 // Locked-joint measure (DESIGN.md §3): closed forms derived here by hand, the reference figures
 // of DESIGN.md §4, determinism, budgets and degenerate inputs.
+#include "support/baselines.hpp"
 #include "ftk/locked_joint.hpp"
 
 #include <gtest/gtest.h>
@@ -15,19 +16,11 @@
 namespace ftk {
 namespace {
 
-template <int N>
-using Vec = Eigen::Matrix<double, N, 1>;
+using ftk_test::Vec;
 
-DhTable baseline(const std::string& name) {
-  return io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
-template <int N>
-Eigen::Isometry3d fk(const Model<N>& model, const Vec<N>& q) {
-  Data<N> data(model);
-  forward_kinematics(model, data, q);
-  return data.tool;
-}
+using ftk_test::tool_pose;
 
 /// A planar chain: DH alpha = 0, a = l_i, d = 0 (every joint axis along z).
 DhTable planar_chain(const std::vector<double>& l) {
@@ -114,7 +107,7 @@ TEST(LockedJointPlanar, ThreeLinkAnnulusMatchesTriangleInequality) {
   const Eigen::Isometry3d x_d = planar_point(c.r * std::cos(c.psi), c.r * std::sin(c.psi));
   const double u = 0.5 * (std::acos(c.c1_lo()) + std::acos(c.c1_hi()));
   const Vec<3> seed = c.solution(u, +1);
-  ASSERT_LT(task_distance<Task::planar>(x_d, fk(model, seed)), 1e-12);
+  ASSERT_LT(task_distance<Task::planar>(x_d, tool_pose(model, seed)), 1e-12);
 
   const auto r = locked_joint_measure<Task::planar, 3>(model, x_d, {seed});
   expect_clean(r, 3);
@@ -137,7 +130,7 @@ TEST(LockedJointPlanar, ThreeLinkAnnulusMatchesTriangleInequality) {
   // Witnesses reach x_d and sit at the angle they witness.
   for (int i = 0; i < 3; ++i)
     for (const Vec<3>& w : r.witnesses[i]) {
-      EXPECT_LT(task_distance<Task::planar>(x_d, fk(model, w)), 1e-9);
+      EXPECT_LT(task_distance<Task::planar>(x_d, tool_pose(model, w)), 1e-9);
       EXPECT_TRUE(r.sets[i].contains(w[i], 1e-9));
     }
 }
@@ -166,8 +159,8 @@ TEST(LockedJointPlanar, EqualLinksReachingTheBase) {
   const Eigen::Isometry3d x_d = planar_point(0, 0);
   const double t = 2 * kPi / 3;
   const Vec<3> up(0.3, t, t), down(-1.0, -t, -t);
-  ASSERT_LT(task_distance<Task::planar>(x_d, fk(model, up)), 1e-12);
-  ASSERT_LT(task_distance<Task::planar>(x_d, fk(model, down)), 1e-12);
+  ASSERT_LT(task_distance<Task::planar>(x_d, tool_pose(model, up)), 1e-12);
+  ASSERT_LT(task_distance<Task::planar>(x_d, tool_pose(model, down)), 1e-12);
   LockedJointOptions options;
   options.seed_search = 0;
   const auto r = locked_joint_measure<Task::planar, 3>(model, x_d, {up, down}, options);
@@ -211,7 +204,7 @@ TEST(LockedJoint8Dof, JointsFourAndFiveFollowTheElbowTriangle) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
   const Vec<8> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   const Eigen::Vector3d W = x_d.translation() - 0.45 * x_d.linear().col(2);
   const double c = (W.squaredNorm() - 0.54 * 0.54 - 0.5 * 0.5) / (2 * 0.54 * 0.5);
   EXPECT_NEAR(c, -0.506, 1e-3);
@@ -233,7 +226,7 @@ TEST(LockedJoint8Dof, JointsFourAndFiveFollowTheElbowTriangle) {
     // Every witness keeps s4 s5 = c and reaches x_d.
     for (const Vec<8>& w : r.witnesses[i]) {
       EXPECT_NEAR(std::sin(w[3]) * std::sin(w[4]), c, 1e-8);
-      EXPECT_LT(task_distance<Task::pose>(x_d, fk(model, w)), 1e-9);
+      EXPECT_LT(task_distance<Task::pose>(x_d, tool_pose(model, w)), 1e-9);
     }
   }
 }
@@ -248,7 +241,7 @@ TEST(LockedJointBaselines, EightJointTableLocation) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
   const Vec<8> q0 = table.configuration();
-  const auto r = locked_joint_measure<Task::pose, 8>(model, fk(model, q0), {q0});
+  const auto r = locked_joint_measure<Task::pose, 8>(model, tool_pose(model, q0), {q0});
   EXPECT_EQ(r.status, LockedJointStatus::complete);
   expect_ranges(r.ranges, {kTwoPi, 3.93, kTwoPi, 4.15, 4.15, kTwoPi, 4.49, kTwoPi}, 0.05);
   EXPECT_NEAR(r.size, 41.85, 0.1);
@@ -261,7 +254,7 @@ TEST(LockedJointBaselines, Pa10TableLocation) {
   const DhTable table = baseline("pa10.csv");
   const Model<7> model(table);
   const Vec<7> q0 = table.configuration();
-  const auto r = locked_joint_measure<Task::pose, 7>(model, fk(model, q0), {q0});
+  const auto r = locked_joint_measure<Task::pose, 7>(model, tool_pose(model, q0), {q0});
   EXPECT_EQ(r.status, LockedJointStatus::complete);
   expect_ranges(r.ranges, {kTwoPi, kTwoPi, kTwoPi, 0, kTwoPi, 4.48, kTwoPi}, 0.05);
   EXPECT_NEAR(r.size, 35.90, 0.1);
@@ -275,7 +268,7 @@ TEST(LockedJointBaselines, Pa10OtherSignVariant) {
   table.rows[4].theta = -kPi / 2;
   const Model<7> model(table);
   const Vec<7> q0 = table.configuration();
-  const auto r = locked_joint_measure<Task::pose, 7>(model, fk(model, q0), {q0});
+  const auto r = locked_joint_measure<Task::pose, 7>(model, tool_pose(model, q0), {q0});
   expect_ranges(r.ranges, {kTwoPi, kTwoPi, kTwoPi, 0, kTwoPi, 4.48, kTwoPi}, 0.05);
   EXPECT_NEAR(r.size, 35.90, 0.1);
 }
@@ -284,7 +277,7 @@ TEST(LockedJointBaselines, FourJointAllManifoldsOfTheTableLocation) {
   const DhTable table = baseline("4dof.csv");
   const Model<4> model(table);
   const Vec<4> q0 = table.configuration();
-  const auto r = locked_joint_measure<Task::position, 4>(model, fk(model, q0), {q0});
+  const auto r = locked_joint_measure<Task::position, 4>(model, tool_pose(model, q0), {q0});
   EXPECT_EQ(r.status, LockedJointStatus::complete);
   EXPECT_GT(r.seeds, 1);
   expect_ranges(r.ranges, {kTwoPi, 2.34, 2.22, 3.82}, 0.05);
@@ -299,7 +292,7 @@ TEST(LockedJointBaselines, FourJointTableManifoldFromItsSeedAlone) {
   const Vec<4> q0 = table.configuration();
   LockedJointOptions options;
   options.seed_search = 0;
-  const auto r = locked_joint_measure<Task::position, 4>(model, fk(model, q0), {q0}, options);
+  const auto r = locked_joint_measure<Task::position, 4>(model, tool_pose(model, q0), {q0}, options);
   EXPECT_EQ(r.seeds, 1);
   expect_ranges(r.ranges, {kTwoPi, 1.37, 2.22, 2.09}, 0.05);
   EXPECT_NEAR(r.size, 11.96, 0.1);
@@ -311,7 +304,7 @@ TEST(LockedJoint, SameSeedSameResult) {
   const DhTable table = baseline("4dof.csv");
   const Model<4> model(table);
   const Vec<4> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   LockedJointOptions options;
   options.seed = 42;
   const auto a = locked_joint_measure<Task::position, 4>(model, x_d, {q0}, options);
@@ -352,7 +345,7 @@ TEST(LockedJoint, UnreachableLocationHasSizeZero) {
 TEST(LockedJoint, NanLocationIsInvalidInput) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
-  Eigen::Isometry3d x_d = fk(model, Vec<8>(table.configuration()));
+  Eigen::Isometry3d x_d = tool_pose(model, Vec<8>(table.configuration()));
   x_d.translation().x() = std::nan("");
   const auto r = locked_joint_measure<Task::pose, 8>(model, x_d, {table.configuration()});
   expect_clean(r, 8);
@@ -363,7 +356,7 @@ TEST(LockedJoint, NanLocationIsInvalidInput) {
   bad[2] = std::nan("");
   LockedJointOptions options;
   options.seed_search = 0;
-  const Eigen::Isometry3d table_x = fk(model, Vec<8>(table.configuration()));
+  const Eigen::Isometry3d table_x = tool_pose(model, Vec<8>(table.configuration()));
   const auto s = locked_joint_measure<Task::pose, 8>(model, table_x, {bad}, options);
   expect_clean(s, 8);
   EXPECT_EQ(s.status, LockedJointStatus::no_solution);
@@ -380,7 +373,7 @@ TEST(LockedJoint, ZeroLengthLinks) {
   }
   const Model<4> model(table);
   const Vec<4> q0(0.1, 0.2, 0.3, 0.4);
-  const auto r = locked_joint_measure<Task::position, 4>(model, fk(model, q0), {q0});
+  const auto r = locked_joint_measure<Task::position, 4>(model, tool_pose(model, q0), {q0});
   expect_clean(r, 4);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.ranges[i], kTwoPi, 1e-12);
   Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
@@ -395,7 +388,7 @@ TEST(LockedJoint, BudgetAndTimeLimitStopEarlyWithALowerBound) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
   const Vec<8> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   LockedJointOptions options;
   options.max_solves = 300;
   const auto r = locked_joint_measure<Task::pose, 8>(model, x_d, {q0}, options);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "support/baselines.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/ik.hpp"
 #include "ftk/location_measure.hpp"
@@ -112,9 +113,7 @@ TEST(ManifoldTracer, WorkspaceBoundaryGivesASinglePoint) {
   EXPECT_FALSE(std::isnan(m.size()));
 }
 
-ftk::DhTable baseline(const char* name) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 template <ftk::Task T, int N>
 ftk::ManifoldMeasure measure_table(const ftk::DhTable& table, int ik_starts) {

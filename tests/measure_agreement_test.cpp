@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "support/baselines.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/random.hpp"
 #include "ftk/singularity.hpp"
@@ -26,9 +27,7 @@ void expect_agreement(const ftk::DhTable& table, const Eigen::Matrix<double, N, 
   EXPECT_NEAR(r.size, *r.size_locked, 0.05 * model.dof()) << what;
 }
 
-ftk::DhTable baseline(const char* name) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 TEST(MeasureAgreement, FourJointBaseline) {
   const ftk::DhTable t = baseline("4dof.csv");

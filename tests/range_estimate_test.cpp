@@ -1,5 +1,6 @@
 // eq. 7 range estimate (DESIGN.md §3): a lower bound on the locked-joint measure, the stall at
 // an exactly singular start, determinism and degenerate input.
+#include "support/baselines.hpp"
 #include "ftk/range_estimate.hpp"
 
 #include <gtest/gtest.h>
@@ -15,19 +16,11 @@
 namespace ftk {
 namespace {
 
-template <int N>
-using Vec = Eigen::Matrix<double, N, 1>;
+using ftk_test::Vec;
 
-DhTable baseline(const std::string& name) {
-  return io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
-template <int N>
-Eigen::Isometry3d fk(const Model<N>& model, const Vec<N>& q) {
-  Data<N> data(model);
-  forward_kinematics(model, data, q);
-  return data.tool;
-}
+using ftk_test::tool_pose;
 
 void expect_clean(const RangeEstimate& r, int n) {
   ASSERT_EQ(r.ranges.size(), n);
@@ -49,7 +42,7 @@ void expect_lower_bound(const char* file, const RangeEstimateOptions& options = 
   const DhTable table = baseline(file);
   const Model<N> model(table);
   const Vec<N> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   const RangeEstimate e = estimate_ranges<T, N>(model, x_d, q0, options);
   expect_clean(e, model.dof());
   EXPECT_EQ(e.status, RangeEstimateStatus::ok);
@@ -83,7 +76,7 @@ TEST(RangeEstimate, FourJointArmRedundancyOneFollowsTheWholeLoop) {
   const DhTable table = baseline("4dof.csv");
   const Model<4> model(table);
   const Vec<4> q0 = table.configuration();
-  const RangeEstimate e = estimate_ranges<Task::position, 4>(model, fk(model, q0), q0);
+  const RangeEstimate e = estimate_ranges<Task::position, 4>(model, tool_pose(model, q0), q0);
   const std::vector<double> want = {kTwoPi, 1.37, 2.22, 2.09};
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(e.ranges[i], want[i], 0.05) << "joint " << i + 1;
 }
@@ -95,7 +88,7 @@ TEST(RangeEstimate, StallsAtTheExactlySingularEightJointStart) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
   const Vec<8> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   RangeEstimateOptions plain;
   plain.perturbed_starts = 0;
   const RangeEstimate stalled = estimate_ranges<Task::pose, 8>(model, x_d, q0, plain);
@@ -117,7 +110,7 @@ TEST(RangeEstimate, SameSeedSameResult) {
   const DhTable table = baseline("8dof.csv");
   const Model<8> model(table);
   const Vec<8> q0 = table.configuration();
-  const Eigen::Isometry3d x_d = fk(model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
   RangeEstimateOptions options;
   options.seed = 9;
   const RangeEstimate a = estimate_ranges<Task::pose, 8>(model, x_d, q0, options);
@@ -134,7 +127,7 @@ TEST(RangeEstimate, FixedAndDynamicSizesAgree) {
   const Vec<4> q0 = table.configuration();
   const Model<4> fixed_model(table);
   const ModelX dyn_model(table);
-  const Eigen::Isometry3d x_d = fk(fixed_model, q0);
+  const Eigen::Isometry3d x_d = tool_pose(fixed_model, q0);
   const RangeEstimate f = estimate_ranges<Task::position, 4>(fixed_model, x_d, q0);
   const RangeEstimate d =
       estimate_ranges<Task::position, Eigen::Dynamic>(dyn_model, x_d, Eigen::VectorXd(q0));
@@ -153,20 +146,20 @@ TEST(RangeEstimate, DegenerateInputs) {
   EXPECT_EQ(u.status, RangeEstimateStatus::no_start);
   EXPECT_EQ(u.size, 0);
   // NaN location or start.
-  Eigen::Isometry3d nan_x = fk(model, q0);
+  Eigen::Isometry3d nan_x = tool_pose(model, q0);
   nan_x.translation().y() = std::nan("");
   const RangeEstimate n = estimate_ranges<Task::pose, 8>(model, nan_x, q0);
   expect_clean(n, 8);
   EXPECT_EQ(n.status, RangeEstimateStatus::invalid_input);
   Vec<8> nan_q = q0;
   nan_q[0] = std::nan("");
-  const RangeEstimate nq = estimate_ranges<Task::pose, 8>(model, fk(model, q0), nan_q);
+  const RangeEstimate nq = estimate_ranges<Task::pose, 8>(model, tool_pose(model, q0), nan_q);
   EXPECT_EQ(nq.status, RangeEstimateStatus::invalid_input);
   EXPECT_EQ(nq.size, 0);
   // Wrong size.
   const ModelX dyn(table);
   const Eigen::VectorXd three = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(estimate_ranges<Task::pose>(dyn, fk(model, q0), three),
+  EXPECT_THROW(estimate_ranges<Task::pose>(dyn, tool_pose(model, q0), three),
                InvalidArgument);
 }
 
@@ -181,7 +174,7 @@ TEST(RangeEstimate, ZeroLengthLinksDoNotHang) {
   }
   const Model<5> model(table);
   const Vec<5> q0 = Vec<5>::Constant(0.2);
-  const RangeEstimate e = estimate_ranges<Task::position, 5>(model, fk(model, q0), q0);
+  const RangeEstimate e = estimate_ranges<Task::position, 5>(model, tool_pose(model, q0), q0);
   expect_clean(e, 5);
   EXPECT_EQ(e.status, RangeEstimateStatus::ok);
   Eigen::Isometry3d away = Eigen::Isometry3d::Identity();

@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "support/baselines.hpp"
 #include "ftk/design/coordinate_ascent.hpp"
 #include "ftk/io/dh_csv.hpp"
 
@@ -27,9 +28,7 @@ using ftk::design::DesignSpace;
 
 constexpr double kTimeLimit = 300;  // seconds per run: the floor for pa10 and 8dof
 
-ftk::DhTable baseline(const char* file) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + file);
-}
+using ftk_test::baseline;
 
 DesignOptions options_for(const ftk::DhTable& t, std::uint64_t seed) {
   DesignOptions o;

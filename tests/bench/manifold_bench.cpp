@@ -3,15 +3,14 @@
 // drive that precedes every evaluation.
 #include <benchmark/benchmark.h>
 
+#include "support/baselines.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/singularity.hpp"
 #include "ftk/size_measure.hpp"
 
 namespace {
 
-ftk::DhTable baseline(const char* name) {
-  return ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 template <ftk::Task T, int N>
 void size_evaluation(benchmark::State& state, const char* file, int ik_starts) {
@@ -34,7 +33,17 @@ void BM_Size_4dof_TableManifold(benchmark::State& s) { size_evaluation<ftk::Task
 void BM_Size_4dof_AllManifolds(benchmark::State& s) { size_evaluation<ftk::Task::position, 4>(s, "4dof.csv", 32); }
 void BM_Size_Pa10_TableManifold(benchmark::State& s) { size_evaluation<ftk::Task::pose, 7>(s, "pa10.csv", 0); }
 void BM_Size_Pa10_AllManifolds(benchmark::State& s) { size_evaluation<ftk::Task::pose, 7>(s, "pa10.csv", 32); }
+// The same evaluations through the Eigen::Dynamic path, which the tools use for every arm that
+// has no fixed-size instantiation: the ratio is what a fixed size buys.
+void BM_Size_4dof_AllManifolds_Dynamic(benchmark::State& s) {
+  size_evaluation<ftk::Task::position, Eigen::Dynamic>(s, "4dof.csv", 32);
+}
+void BM_Size_Pa10_AllManifolds_Dynamic(benchmark::State& s) {
+  size_evaluation<ftk::Task::pose, Eigen::Dynamic>(s, "pa10.csv", 32);
+}
 BENCHMARK(BM_Size_4dof_TableManifold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Size_4dof_AllManifolds_Dynamic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Size_Pa10_AllManifolds_Dynamic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Size_4dof_AllManifolds)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Size_Pa10_TableManifold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Size_Pa10_AllManifolds)->Unit(benchmark::kMillisecond);

@@ -1,6 +1,7 @@
 // NLopt backend of the designer (issue 4 item 4): reaches n·2π from the 4-joint baseline,
 // respects the mask and the bounds, is deterministic for a seed, rejects unknown algorithm
 // names and stops when interrupted.
+#include "support/baselines.hpp"
 #include "ftk/design/nlopt_backend.hpp"
 
 #include <gtest/gtest.h>
@@ -16,9 +17,7 @@
 namespace ftk::design {
 namespace {
 
-DhTable baseline(const std::string& name) {
-  return io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + name);
-}
+using ftk_test::baseline;
 
 using Designer4 = NloptDesigner<Task::position, 4>;
 
