@@ -68,6 +68,24 @@ struct DesignResult {
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
 
+/// Confirms an optimal design by the locked-joint measure (DESIGN.md §3) before it is reported:
+/// re-measures best.table at its singular configuration (its θ column) with SizeMethod::locked
+/// and stores the result in best.report. A design the locked measure does not find within
+/// 0.05 rad of the goal is demoted to no_improvement. Every backend calls this.
+template <Task T, int N>
+void confirm_locked(DesignResult& best, const DesignOptions& options) {
+  const Model<N> model(best.table);
+  const Eigen::Matrix<double, N, 1> q = best.table.configuration();
+  SizeOptions o = options.measure;
+  o.method = SizeMethod::locked;
+  const SizeReport locked = measure_size<T, N>(model, q, o);
+  best.report.size_locked = locked.size;
+  best.report.ranges_locked = locked.ranges;
+  const double goal = (1 - options.tolerance) * best.optimal_size;
+  best.confirmed = locked.size >= goal - 0.05;
+  if (!best.confirmed) best.status = DesignStatus::no_improvement;
+}
+
 template <Task T, int N>
 class CoordinateAscent {
  public:
@@ -200,19 +218,7 @@ class CoordinateAscent {
     for (int i = 0; i < c.q.size(); ++i) best.table.rows[i].theta = c.q[i];
   }
 
-  // An optimal design is confirmed by the locked-joint measure before it is reported.
-  void confirm(DesignResult& best) {
-    const Model<N> model(best.table);
-    const JointVector q = best.table.configuration();
-    SizeOptions o = options_.measure;
-    o.method = SizeMethod::locked;
-    const SizeReport locked = measure_size<T, N>(model, q, o);
-    best.report.size_locked = locked.size;
-    best.report.ranges_locked = locked.ranges;
-    const double goal = (1 - options_.tolerance) * best.optimal_size;
-    best.confirmed = locked.size >= goal - 0.05;
-    if (!best.confirmed) best.status = DesignStatus::no_improvement;
-  }
+  void confirm(DesignResult& best) const { confirm_locked<T, N>(best, options_); }
 
   DhTable baseline_;
   DesignSpace space_;

@@ -337,24 +337,7 @@ class NloptDesigner {
     return true;
   }
 
-  // The locked-joint confirmation of CoordinateAscent, reused as it is: CoordinateAscent's
-  // confirm() is private, so a coordinate ascent with nothing free, started on the design and
-  // its singular configuration, re-measures it once (deterministically the same size, so it is
-  // optimal at once) and confirms it. Replace with the public function once there is one.
-  void confirm(DesignResult& best) const {
-    DesignSpace fixed = space_;
-    for (int i = 0; i < fixed.size(); ++i) fixed.set_free(i, false);
-    DesignOptions o = options_;
-    o.confirm_locked = true;
-    o.stop = nullptr;
-    o.time_limit = 0;
-    CoordinateAscent<T, N> ascent(best.table, fixed, o);
-    const DesignResult c = ascent.run();
-    best.report.size_locked = c.report.size_locked;
-    best.report.ranges_locked = c.report.ranges_locked;
-    best.confirmed = c.status == DesignStatus::optimal && c.confirmed;
-    if (!best.confirmed) best.status = DesignStatus::no_improvement;
-  }
+  void confirm(DesignResult& best) const { confirm_locked<T, N>(best, options_); }
 
   static constexpr double kInitialStep = 0.1;  ///< scaled units: 0.1·max_length, 18°
   static constexpr double kXtol = 1e-5;        ///< scaled units

@@ -9,7 +9,10 @@
 #include "ftk/angle_set.hpp"
 #include "ftk/design/design_space.hpp"
 #include "ftk/dh_table.hpp"
+#include "ftk/jacobian_svd.hpp"
+#include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
+#include "ftk/random.hpp"
 #include "ftk/singularity.hpp"
 #include "ftk/size_measure.hpp"
 #include "ftk/task.hpp"
@@ -19,6 +22,7 @@ namespace ftk::design {
 template <int N>
 struct Evaluation {
   bool ok = false;   ///< a singularity was reached and measured
+  bool degenerate = false;  ///< rejected: the task Jacobian is rank-deficient everywhere
   double size = 0;   ///< [rad]
   Eigen::Matrix<double, N, 1> q;  ///< the singular configuration (joints wrapped to [-π, π))
   Eigen::VectorXd p;              ///< the design measured (clamped)
@@ -40,9 +44,10 @@ class SizeObjective {
     space_->clamp(p);
     const DhTable table = space_->apply(*baseline_, p);
     const Model<N> model(table);
-    SingularityFinder<T, N> finder(model, singular_);
+    out.degenerate = !full_generic_rank(model);
+    if (out.degenerate) return false;
     JointVector q = q_start;
-    if (!q.allFinite() || !finder.drive(q).converged()) return false;
+    if (!q.allFinite() || !drive_to_singularity<T, N>(model, q, singular_).converged()) return false;
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
     out.report = measure_size<T, N>(model, q, measure_);
     out.size = out.report.size;
@@ -50,6 +55,24 @@ class SizeObjective {
     out.p = p;
     out.ok = std::isfinite(out.size);
     return out.ok;
+  }
+
+  /// Whether the arm's task Jacobian reaches rank m anywhere. A design that loses rank
+  /// everywhere (all joint axes parallel, say: a planar arm asked for a spatial task) has
+  /// singular configurations only, and the size measure of such a "singularity" is meaningless:
+  /// its manifolds can cover every joint's circle without the arm being fault tolerant at all.
+  /// The generic rank is the rank at a random configuration (with probability 1); three fixed
+  /// pseudo-random configurations make a wrong answer practically impossible.
+  static bool full_generic_rank(const Model<N>& model, double relative_tol = 1e-8) {
+    Data<N> data(model);
+    JacobianSvd<T, N> svd(model.dof());
+    Random rng(0x5EED);
+    for (int k = 0; k < 3; ++k) {
+      compute_kinematics(model, data, rng.configuration<N>(model.dof()));
+      svd.compute(data);
+      if (svd.rank_deficiency(relative_tol) == 0) return true;
+    }
+    return false;
   }
 
   const DesignSpace& space() const { return *space_; }
