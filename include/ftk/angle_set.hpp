@@ -69,6 +69,7 @@ class AngleSet {
   void add_point(double x) { add_interval(x, x); }
 
   void merge(const AngleSet& other) {
+    if (&other == this) return;  // a ∪ a = a; and vector::insert from itself is undefined
     if (other.full_) {
       *this = other;
       return;
