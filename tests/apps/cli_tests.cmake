@@ -6,10 +6,12 @@ set(_baselines "${PROJECT_SOURCE_DIR}/data/baselines")
 set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 
 # ftk_cli_test(NAME [EXE path] [RC n] [ARGS a...] [STDOUT re] [STDERR re] [HEADER h]
-#              [VALUES check...] [WORKDIR dir] [COPY src=dst] [REMOVE f] [FIXTURE f])
+#              [VALUES check...] [WORKDIR dir] [COPY src=dst] [REMOVE f] [FIXTURE f]
+#              [FILE f [FILE_MATCHES re]] [SAME_AS args...] [IGNORE columns...])
 function(ftk_cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 T "" "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE"
-    "ARGS;VALUES")
+  cmake_parse_arguments(PARSE_ARGV 1 T ""
+    "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE;FILE;FILE_MATCHES"
+    "ARGS;VALUES;SAME_AS;IGNORE")
   if(NOT T_EXE)
     set(T_EXE "$<TARGET_FILE:ftk_analyze>")
   endif()
@@ -32,6 +34,16 @@ function(ftk_cli_test name)
       list(APPEND _defs "-D${opt}=${T_${opt}}")
     endif()
   endforeach()
+  foreach(opt FILE FILE_MATCHES)
+    if(DEFINED T_${opt})
+      list(APPEND _defs "-DEXPECT_${opt}=${T_${opt}}")
+    endif()
+  endforeach()
+  if(T_SAME_AS)
+    list(JOIN T_SAME_AS "|" _same)
+    list(JOIN T_IGNORE "|" _ignore)
+    list(APPEND _defs "-DCOMPARE_ARGS=${_same}" "-DIGNORE_COLUMNS=${_ignore}")
+  endif()
   if(T_VALUES)
     list(APPEND _defs "-DEXPECT_VALUES=${_values}")
   endif()
@@ -133,4 +145,78 @@ if(FTK_INSTALL)
     VALUES ${_pa10_table_values})
   ftk_cli_test(analyze.installed_pa10 EXE "${_installed_exe}" FIXTURE ftk_installed
     ARGS --dh baselines/pa10.csv VALUES ${_pa10_table_values})
+endif()
+
+# ---- the full form: the size of the manifolds (DESIGN.md §4, re-measured figures) --------------
+# Every per-joint range within ±0.05 rad of the table; 2π = 6.283185307179586.
+set(_2pi "6.2331:6.28318530718")
+ftk_cli_test(analyze.full_pa10 ARGS --dh "${_baselines}/pa10.csv"
+  HEADER "${_pose_header}"
+  VALUES "size~35.85:35.95" "optimal_size~43.9822:43.9823" "fraction~0.815:0.818" "manifolds>0"
+    "range_1~${_2pi}" "range_2~${_2pi}" "range_3~${_2pi}" "range_4~0:0.05" "range_5~${_2pi}"
+    "range_6~4.43:4.53" "range_7~${_2pi}" "theta_4=154.16" "theta_3=90")
+ftk_cli_test(analyze.full_4dof ARGS --dh "${_baselines}/4dof.csv"
+  VALUES "size~14.62:14.72" "optimal_size~25.1327:25.1328" "manifolds>1" "range_1~${_2pi}"
+    "range_2~2.29:2.39" "range_3~2.17:2.27" "range_4~3.77:3.87" theta_4=145)
+# The manifold through the table θ alone (no other IK solutions looked for).
+ftk_cli_test(analyze.table_manifold_4dof ARGS --dh "${_baselines}/4dof.csv" --ik-starts 0
+  VALUES "size~11.91:12.01" manifolds=1 "range_1~${_2pi}" "range_2~1.32:1.42" "range_3~2.17:2.27"
+    "range_4~2.04:2.14")
+# Redundancy 2: the locked-joint measure is the size; eq. 7 beside it.
+ftk_cli_test(analyze.locked_8dof ARGS --dh "${_baselines}/8dof.csv"
+  VALUES "size~41.80:41.90" "optimal_size~50.2654:50.2655" "range_1~${_2pi}" "range_2~3.88:3.98"
+    "range_3~${_2pi}" "range_4~4.11:4.21" "range_5~4.11:4.21" "range_6~${_2pi}" "range_7~4.42:4.52"
+    "range_8~${_2pi}" "size_eq7>0")
+# --verify-locked: the locked-joint measure agrees with the tracer (redundancy 1).
+ftk_cli_test(analyze.verify_locked_pa10 ARGS --dh "${_baselines}/pa10.csv" --verify-locked
+  VALUES "size~35.85:35.95" "size_locked~35.85:35.95")
+ftk_cli_test(analyze.verify_locked_4dof ARGS --dh "${_baselines}/4dof.csv" --verify-locked
+  VALUES "size~14.62:14.72" "size_locked~14.62:14.72")
+# --find-max: the largest manifold anywhere, well above the source's claimed maximum 20.45.
+ftk_cli_test(analyze.find_max_4dof ARGS --dh "${_baselines}/4dof.csv" --find-max
+  VALUES "size>24.7" "fraction>0.98")
+# The same seed gives the same row; another seed may not, but its row is as well-formed.
+ftk_cli_test(analyze.seed_deterministic ARGS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3
+  SAME_AS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3)
+# --trace: every sample, in the documented columns, with finite numbers.
+ftk_cli_test(analyze.trace_4dof ARGS --dh "${_baselines}/4dof.csv" --trace trace.csv
+  VALUES "size~14.62:14.72" FILE trace.csv
+  FILE_MATCHES "^manifold,branch,s,theta_1,theta_2,theta_3,theta_4,cond\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+\n")
+# Not redundant (6 rows, 4 joints): kinematic columns, a size of 0, said once on stderr.
+ftk_cli_test(analyze.not_redundant ARGS --dh "${_baselines}/4dof.csv" --task pose
+  VALUES size=0 range_1=0 STDERR "not redundant")
+# --kinematics-only: the first form, exactly.
+ftk_cli_test(analyze.kinematics_only ARGS --dh "${_baselines}/pa10.csv" --kinematics-only
+  STDOUT "^${_pose_header}\n[^\n]*\n$")
+
+# ---- ftk_design ---------------------------------------------------------------------------------
+set(_design "$<TARGET_FILE:ftk_design>")
+ftk_cli_test(design.help EXE "${_design}" ARGS --help STDOUT "--dh FILE.*--restarts.*--backend")
+# The main job: the 4-joint baseline designed to the optimum 4·2π, confirmed by the locked-joint
+# measure.
+ftk_cli_test(design.4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+  STDOUT "^design,seed,backend,status,size,optimal_size,fraction,"
+  VALUES design=1 status=optimal "fraction~0.999:1.0000001" "size_locked~25.08:25.1328"
+    "range_1~6.27:6.28318530718" "range_4~6.27:6.28318530718")
+# Same CSV whatever --threads is (timing columns aside).
+ftk_cli_test(design.threads EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 1 --seed 5 --quiet
+  SAME_AS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 2 --seed 5 --quiet
+  IGNORE seconds)
+# --out writes the CSV atomically; --max-evaluations is honoured.
+ftk_cli_test(design.out EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet --out designs.csv
+  FILE designs.csv FILE_MATCHES "^design,seed,backend,status,size,")
+ftk_cli_test(design.budget EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+  --max-evaluations 3 VALUES status=budget "evaluations~1:3")
+ftk_cli_test(design.bad_backend EXE "${_design}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
+  --backend simplex STDERR "^ftk_design: [^\n]*simplex")
+ftk_cli_test(design.bad_fix EXE "${_design}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
+  --fix alpha_9 STDERR "^ftk_design: [^\n]*alpha_9")
+ftk_cli_test(design.missing_file EXE "${_design}" RC 3 ARGS --dh no/such/arm.csv
+  STDERR "^ftk_design: no/such/arm\\.csv: error: ")
+ftk_cli_test(design.bad_file EXE "${_design}" RC 3 ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_row.csv"
+  STDERR "^ftk_design: [^\n]*/bad_row\\.csv:5:6: error: ")
+if(FTK_HAVE_NLOPT)
+  ftk_cli_test(design.nlopt_4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+    --backend nlopt:neldermead VALUES backend=nlopt:neldermead status=optimal "fraction>0.999")
 endif()

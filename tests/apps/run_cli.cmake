@@ -5,6 +5,10 @@
 #   EXPECT_HEADER   the first columns of stdout's CSV header, exactly
 #   EXPECT_VALUES   "|"-separated checks on the first data row: col=text, col<num, col>num,
 #                   col~lo:hi (lo <= value <= hi); numbers compare as doubles
+#   EXPECT_FILE     a file (relative to WORKDIR) the run must write, removed before the run;
+#   EXPECT_FILE_MATCHES  a regex its content must match
+#   COMPARE_ARGS    "|"-separated arguments of a second run whose stdout must equal the first's,
+#                   once the columns named in IGNORE_COLUMNS ("|"-separated) are dropped
 #   COPY            "src=dst" file copied before the run (e.g. a probe into an install tree)
 #   REMOVE          file removed after the run
 cmake_minimum_required(VERSION 3.25)
@@ -25,6 +29,9 @@ if(DEFINED COPY)
   configure_file("${_src}" "${_dst}" COPYONLY)
 endif()
 
+if(DEFINED EXPECT_FILE)
+  file(REMOVE "${WORKDIR}/${EXPECT_FILE}")
+endif()
 execute_process(COMMAND "${EXE}" ${_args}
   WORKING_DIRECTORY "${WORKDIR}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -43,6 +50,61 @@ if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   string(APPEND _failures "stderr does not match '${EXPECT_STDERR}'\n")
+endif()
+
+if(DEFINED EXPECT_FILE)
+  if(NOT EXISTS "${WORKDIR}/${EXPECT_FILE}")
+    string(APPEND _failures "no file ${EXPECT_FILE} was written\n")
+  elseif(DEFINED EXPECT_FILE_MATCHES)
+    file(READ "${WORKDIR}/${EXPECT_FILE}" _content)
+    if(NOT _content MATCHES "${EXPECT_FILE_MATCHES}")
+      string(SUBSTRING "${_content}" 0 400 _head)
+      string(APPEND _failures "${EXPECT_FILE} does not match '${EXPECT_FILE_MATCHES}'; it begins:\n${_head}\n")
+    endif()
+  endif()
+endif()
+
+# stdout without the named CSV columns (the timing columns of two otherwise identical runs).
+function(_drop_columns text out_var)
+  string(REPLACE "|" ";" _ignore "${IGNORE_COLUMNS}")
+  string(REPLACE "\n" ";" _rows "${text}")
+  list(GET _rows 0 _header)
+  string(REPLACE "," ";" _names "${_header}")
+  set(_drop "")
+  foreach(c IN LISTS _ignore)
+    list(FIND _names "${c}" _i)
+    if(_i GREATER_EQUAL 0)
+      list(APPEND _drop ${_i})
+    endif()
+  endforeach()
+  set(_kept "")
+  foreach(r IN LISTS _rows)
+    string(REPLACE "," ";" _cells "${r}")
+    if(_drop AND _cells)
+      list(REMOVE_AT _cells ${_drop})
+    endif()
+    list(JOIN _cells "," _line)
+    string(APPEND _kept "${_line}\n")
+  endforeach()
+  set(${out_var} "${_kept}" PARENT_SCOPE)
+endfunction()
+
+if(DEFINED COMPARE_ARGS)
+  string(REPLACE "|" ";" _args2 "${COMPARE_ARGS}")
+  execute_process(COMMAND "${EXE}" ${_args2}
+    WORKING_DIRECTORY "${WORKDIR}"
+    RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+  _drop_columns("${out}" _a)
+  _drop_columns("${out2}" _b)
+  if(NOT "${rc2}" STREQUAL "${rc}")
+    string(APPEND _failures "the second run exited with ${rc2}, the first with ${rc}\n")
+  endif()
+  if(NOT _a STREQUAL _b)
+    string(APPEND _failures "the second run (${COMPARE_ARGS}) printed something else:\n${out2}\n")
+  endif()
+  if(NOT out MATCHES "\n[^\n]")
+    string(APPEND _failures "nothing to compare: no data row\n")
+  endif()
 endif()
 
 if(DEFINED EXPECT_HEADER OR DEFINED EXPECT_VALUES)

@@ -8,3 +8,8 @@ foreach(src IN LISTS _bench_srcs)
   target_link_libraries(${name} PRIVATE ftk::ftk benchmark::benchmark_main ftk_warnings)
   target_compile_definitions(${name} PRIVATE FTK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+# The design benchmark also compares the NLopt backends when they are built.
+if(TARGET design_bench AND FTK_HAVE_NLOPT)
+  target_link_libraries(design_bench PRIVATE ftk::nlopt)
+  target_compile_definitions(design_bench PRIVATE FTK_BENCH_WITH_NLOPT=1)
+endif()

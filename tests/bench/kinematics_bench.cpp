@@ -36,7 +36,7 @@ class Pa10 : public benchmark::Fixture {
       for (int i = 0; i < 7; ++i) q[i] = u(rng);
       configurations.push_back(q);
     }
-    grad = Vector(7);
+    grad = Vector::Zero(7);
     // One Jacobian per configuration, for timing the SVD alone.
     datas.assign(kConfigurations, ftk::Data<N>(*model));
     for (int c = 0; c < kConfigurations; ++c)
