@@ -77,6 +77,10 @@ class IkSolver {
       // Grow the damping until a step lowers the error (bounded: λ reaches lambda_max).
       while (!improved) {
         svd_.dls_solve(e, lambda * scale, step_);
+        // The zeroed columns leave rounding-level entries in V: a locked joint must not move
+        // at all, not even by 1e-17.
+        for (int i = 0; i < step_.size(); ++i)
+          if (locked[i]) step_[i] = 0;
         const Scalar norm = step_.norm();
         if (norm > options_.max_step) step_ *= Scalar(options_.max_step) / norm;
         trial_ = q + step_;

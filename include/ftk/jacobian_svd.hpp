@@ -27,9 +27,10 @@ class JacobianSvd {
   /// compile time by 6 × max(N, kMaxFixedDof), so that its storage is inline and nothing
   /// allocates; for Eigen::Dynamic a MatrixX. Every task and every fixed N ≤ kMaxFixedDof
   /// therefore shares one JacobiSVD instantiation. JacobiSVD is by far the most expensive thing
-  /// in ftk to compile (~10 CPU-s per matrix type at -O3), and one type per exact m × N shape
-  /// multiplied that by every (task, joint count) a program uses; the kinematics benchmark
-  /// (PoseJacobianSvd) measures what the run-time sizes cost.
+  /// in ftk to compile (~10 CPU-s per matrix type at -O3); one type per exact m × N shape
+  /// multiplied that by every (task, joint count) a program uses. The price, measured by
+  /// tests/bench/kinematics_bench.cpp (PoseJacobianSvd, PA-10): 5.0 µs per SVD against 4.5 µs
+  /// for the exact 6 × 7 type, and 5.2 µs for the dynamic one.
   static constexpr int kMaxCols =
       N == Eigen::Dynamic ? Eigen::Dynamic : (N > kMaxFixedDof ? N : kMaxFixedDof);
   static constexpr int kMaxRows = N == Eigen::Dynamic ? Eigen::Dynamic : 6;
