@@ -130,6 +130,27 @@ Eigen::MatrixXd task_rows(const Eigen::MatrixXd& J) {
   return J.middleRows(ftk::TaskTraits<T>::first_row, ftk::TaskTraits<T>::m);
 }
 
+// A random robot without special angles, at its table configuration: its task Jacobian and SVD.
+template <Task T>
+struct GenericRobot {
+  GenericRobot(Rng& rng, int n) : table(make_table(rng, n)), model(table), data(model), svd(n) {
+    ftk::compute_kinematics(model, data, table.configuration());
+    svd.compute(data);
+    J = task_rows<T>(data.J);
+  }
+  static ftk::DhTable make_table(Rng& rng, int n) {
+    RandomRobotOptions opt;
+    opt.dof = n;
+    opt.special_probability = 0;
+    return ftk_test::random_dh_table(rng, opt);
+  }
+  ftk::DhTable table;
+  ftk::ModelX model;
+  ftk::DataX data;
+  ftk::JacobianSvd<T> svd;
+  Eigen::MatrixXd J;
+};
+
 // ---- null space and projector ----------------------------------------------------------------
 
 template <Task T>
@@ -139,16 +160,9 @@ void check_null_space(int n, std::uint64_t seed) {
   for (int trial = 0; trial < 5; ++trial) {
     SCOPED_TRACE(std::string(ftk::to_string(T)) + ", n = " + std::to_string(n) + ", trial " +
                  std::to_string(trial));
-    RandomRobotOptions opt;
-    opt.dof = n;
-    opt.special_probability = 0;
-    const ftk::DhTable table = ftk_test::random_dh_table(rng, opt);
-    const ftk::ModelX model(table);
-    ftk::DataX data(model);
-    ftk::compute_kinematics(model, data, table.configuration());
-    ftk::JacobianSvd<T> svd(n);
-    svd.compute(data);
-    const Eigen::MatrixXd J = task_rows<T>(data.J);
+    const GenericRobot<T> robot(rng, n);
+    const ftk::JacobianSvd<T>& svd = robot.svd;
+    const Eigen::MatrixXd& J = robot.J;
     EXPECT_EIGEN_NEAR(svd.J(), J, 0);
     ASSERT_EQ(svd.redundancy(), n - m);
     Eigen::MatrixXd basis(n, n - m);
@@ -207,16 +221,9 @@ void check_dls(int n, std::uint64_t seed) {
   for (int trial = 0; trial < 4; ++trial) {
     SCOPED_TRACE(std::string(ftk::to_string(T)) + ", n = " + std::to_string(n) + ", trial " +
                  std::to_string(trial));
-    RandomRobotOptions opt;
-    opt.dof = n;
-    opt.special_probability = 0;
-    const ftk::DhTable table = ftk_test::random_dh_table(rng, opt);
-    const ftk::ModelX model(table);
-    ftk::DataX data(model);
-    ftk::compute_kinematics(model, data, table.configuration());
-    ftk::JacobianSvd<T> svd(n);
-    svd.compute(data);
-    const Eigen::MatrixXd J = task_rows<T>(data.J);
+    const GenericRobot<T> robot(rng, n);
+    const ftk::JacobianSvd<T>& svd = robot.svd;
+    const Eigen::MatrixXd& J = robot.J;
     Eigen::VectorXd e(m);
     for (int i = 0; i < m; ++i) e[i] = ftk_test::uniform(rng, -1, 1);
     Eigen::VectorXd out = Eigen::VectorXd::Constant(n, 9.0);
