@@ -19,6 +19,7 @@ namespace ftk {
 
 /// x mod 2π in [-π, π).
 inline double wrap_angle(double x) {
+  if (x >= -kPi && x < kPi) return x;  // the common case, exact and without fmod
   double y = std::fmod(x + kPi, kTwoPi);
   if (y < 0) y += kTwoPi;
   return y - kPi;

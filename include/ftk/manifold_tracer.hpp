@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -124,8 +125,9 @@ class ManifoldTracer {
   const ManifoldMeasure& result() const { return result_; }
   const TraceOptions& options() const { return options_; }
 
-  /// Distance (on the torus) from q to the traced polylines.
-  double distance_to_traced(const JointVector& q) const {
+  /// Distance (on the torus) from q to the traced polylines; it stops at the first sample or
+  /// segment closer than `enough` (and returns that distance).
+  double distance_to_traced(const JointVector& q, double enough = 0) const {
     double best = kInf;
     for (std::size_t b = 0; b < branch_first_.size(); ++b) {
       const std::size_t end = b + 1 < branch_first_.size() ? branch_first_[b + 1] : points_.size();
@@ -134,12 +136,14 @@ class ManifoldTracer {
         const JointVector pa = wrapped(q - a);
         if (k + 1 == end) {
           best = std::min(best, pa.norm());
+          if (best < enough) return best;
           continue;
         }
         const JointVector ab = wrapped(points_[k + 1] - a);
         const double l2 = ab.squaredNorm();
         const double t = l2 > 0 ? std::clamp(pa.dot(ab) / l2, 0.0, 1.0) : 0.0;
         best = std::min(best, (pa - t * ab).norm());
+        if (best < enough) return best;
       }
     }
     return best;
@@ -149,7 +153,7 @@ class ManifoldTracer {
   /// Returns false, tracing nothing, when q lies on a manifold traced before or is no solution.
   bool trace_manifold(JointVector q, double on_traced_tolerance = 2e-3) {
     if (!q.allFinite() || !correct(q, 0.1)) return false;
-    if (distance_to_traced(q) < on_traced_tolerance) return false;
+    if (distance_to_traced(q, on_traced_tolerance) < on_traced_tolerance) return false;
     if (sigma_ratio() < kSetRatio && singular_set_of(q) >= 0) return false;
     const int manifold = static_cast<int>(parent_.size());
     parent_.push_back(manifold);
@@ -218,7 +222,7 @@ class ManifoldTracer {
           break;
         }
         JointVector next = q + std::min(dist, options_.step_max) / dist * d;
-        if (!correct(next, options_.step_max) || sigma_ratio() > kSetRatio) break;
+        if (!correct(next, options_.step_max, false) || !in_singular_set()) break;
         if (wrapped(nodes_[k].theta - next).norm() > dist - 0.25 * std::min(dist, options_.step_max))
           break;  // no progress
         q = next;
@@ -262,15 +266,17 @@ class ManifoldTracer {
     return s1 > 0 ? svd_.sigma()[m - 1] / s1 : 0.0;
   }
 
-  // Newton with the minimum-norm inverse onto f(θ) = x_d; leaves data_/svd_ at the result.
-  // The iterations solve J Jᵀ y = e by Cholesky, with a damping of 1e-12·tr(J Jᵀ) that keeps
-  // it defined at singular points (a tenth of the cost of an SVD); the SVD runs once, at the end.
-  bool correct(JointVector& q, double max_step) {
+  // Newton with the minimum-norm inverse onto f(θ) = x_d; leaves data_ (and, with `svd`, svd_)
+  // at the result. The iterations solve J Jᵀ y = e by Cholesky, with a damping of
+  // 1e-12·tr(J Jᵀ) that keeps it defined at singular points (a tenth of the cost of an SVD); the
+  // SVD runs once, at the end, unless the caller only asks in_singular_set() afterwards.
+  bool correct(JointVector& q, double max_step, bool svd = true) {
+    bool converged = false;
     for (int it = 0; it <= options_.corrector_iterations; ++it) {
       compute_kinematics(*model_, data_, q);
       if (task_distance<T>(x_d_, data_.tool) <= options_.corrector_tolerance) {
-        svd_.compute(data_);
-        return true;
+        converged = true;
+        break;
       }
       if (it == options_.corrector_iterations) break;
       const Eigen::Matrix<double, m, 1> e = task_error<T>(x_d_, data_.tool);
@@ -284,8 +290,21 @@ class ManifoldTracer {
       if (norm > max_step) dq *= max_step / norm;
       q += dq;
     }
-    svd_.compute(data_);
-    return false;
+    if (svd) svd_.compute(data_);
+    return converged;
+  }
+
+  // Whether the point data_ was computed at lies in a singular set (σ_m/σ_1 < kSetRatio),
+  // without an SVD: from the eigenvalues of J Jᵀ, σ_m²/σ_1² = λ_min/λ_max. Their absolute
+  // error is ~ε·λ_max, so the ratio is exact to ~1e-6 relative at kSetRatio² = 1e-10; the
+  // branch probes ask this hundreds of times per singular point, at a fifth of an SVD's cost.
+  bool in_singular_set() const {
+    const Eigen::Matrix<double, m, N> J = task_jacobian<T>(data_);
+    const Eigen::Matrix<double, m, m> JJt = J * J.transpose();
+    const Eigen::Matrix<double, m, 1> lambda =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m, m>>(JJt, Eigen::EigenvaluesOnly)
+            .eigenvalues();  // ascending
+    return !(lambda[m - 1] > 0) || lambda[0] < kSetRatio * kSetRatio * lambda[m - 1];
   }
 
   // d σ_m / d s along the unit tangent t, at the point svd_ was computed at.
@@ -430,12 +449,12 @@ class ManifoldTracer {
     std::vector<int> hits;
     for (const Eigen::VectorXd& d : probes) {
       JointVector q = s_point + rho * (W * d);
-      if (!correct(q, rho)) continue;
+      if (!correct(q, rho, false)) continue;
       const JointVector off = q - s_point;
       const double dist = off.norm();
       if (dist < 0.3 * rho) continue;  // collapsed onto the point itself
       const JointVector dir = off / dist;
-      const bool singular = sigma_ratio() < kSetRatio;
+      const bool singular = in_singular_set();
       int hit = -1;
       for (std::size_t c = 0; c < node.dirs.size(); ++c)
         if (node.dirs[c].dot(dir) > cos_merge && node.singular_set[c] == singular) hit = int(c);
