@@ -16,6 +16,7 @@
 #include "ftk/dh_table.hpp"
 #include "ftk/dispatch.hpp"
 #include "ftk/jacobian_svd.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/task.hpp"
@@ -107,6 +108,9 @@ CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in, const Options&
   compute_kinematics(model, data, q);
   JacobianSvd<T, N> svd(n);
   svd.compute(data);
+  if (options.measure && size_options.limits && !JointLimits(model, true).inside(q))
+    std::cerr << "ftk_analyze: the configuration is outside the joint limits; the measure "
+                 "looks for the manifolds' parts inside them from its random IK starts\n";
   if (options.measure) report = measure_size<T, N>(model, q, size_options);
 
   CsvRow row;
@@ -133,6 +137,7 @@ CsvRow analyze(const DhTable& table, const Eigen::VectorXd& q_in, const Options&
   };
   add(row, "size", report.size);
   add(row, "optimal_size", report.optimal_size);
+  add(row, "limits", report.limits ? "on" : "off");
   add(row, "fraction", report.fraction());
   add(row, "manifolds", std::to_string(report.manifolds));
   add(row, "singular_points", std::to_string(report.singular_points));

@@ -44,7 +44,7 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"position", "pose", "orientation", "planar"}))
       ->type_name("TASK");
   ftk::analyze::Options options;
-  bool kinematics_only = false, verify_locked = false;
+  bool kinematics_only = false, verify_locked = false, limits = false;
   double locked_step_deg = 1.0, cond_threshold = 10;
   unsigned long long seed = 1;
   int ik_starts = 32;
@@ -58,6 +58,10 @@ int run(int argc, char** argv) {
                  "Random IK starts looking for further manifolds of the location")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
+  app.add_flag("--limits", limits,
+               "Apply the joint limits (min_deg,max_deg columns; a URDF's limits): the manifolds "
+               "are cut where a joint reaches a limit, A_i lies inside joint i's limits and the "
+               "optimum is the sum of the limit widths (column limits: on)");
   app.add_flag("--verify-locked", verify_locked,
                "Redundancy 1: also run the locked-joint measure (column size_locked)");
   app.add_option("--locked-step", locked_step_deg, "Resolution of the locked-joint sweep [deg]")
@@ -105,6 +109,10 @@ int run(int argc, char** argv) {
   options.find_max = find_max;
   options.trace_path = trace_path;
   options.size.verify_locked = verify_locked;
+  options.size.limits = limits;
+  if (limits && !table.has_limits())
+    std::cerr << "ftk_analyze: --limits: " << dh_path
+              << " gives no joint limits; every joint is unlimited\n";
   options.size.manifolds.ik_starts = ik_starts;
   options.size.manifolds.seed = seed;
   options.size.manifolds.trace.cond_threshold = cond_threshold;

@@ -10,7 +10,7 @@ include(GoogleTest)
 if(FTK_BUILD_UNIT_TESTS)
 set(_ftk_test_groups
   core_tests "dh_csv_test,dispatch_test,jacobian_derivatives_test,kinematics_test"
-  measure_tests "ik_test,singularity_test,manifold_tracer_test,locked_joint_test,range_estimate_test,measure_agreement_test,design_test")
+  measure_tests "ik_test,singularity_test,manifold_tracer_test,locked_joint_test,range_estimate_test,measure_agreement_test,joint_limits_test,design_test")
 
 function(ftk_add_test_executable name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")

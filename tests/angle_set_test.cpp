@@ -211,7 +211,7 @@ bool in_arc(double x, const Arc& a) {
 
 // Marks bins whose centre lies on an arc, by walking the arc's bins from its start (independent
 // of AngleSet's split-at-±π logic).
-double grid_measure(const std::vector<Arc>& arcs) {
+std::vector<char> grid_bins(const std::vector<Arc>& arcs) {
   std::vector<char> bin(kBins, 0);
   for (const Arc& a : arcs) {
     const double len = std::min(a.hi - a.lo, kTwoPi);
@@ -225,8 +225,12 @@ double grid_measure(const std::vector<Arc>& arcs) {
       bin[i] = 1;
     }
   }
+  return bin;
+}
+
+double grid_measure(const std::vector<Arc>& arcs) {
   std::int64_t filled = 0;
-  for (char b : bin) filled += b;
+  for (char b : grid_bins(arcs)) filled += b;
   return filled * kBinWidth;
 }
 
@@ -298,6 +302,33 @@ TEST(AngleSet, RandomArcsMatchABruteForceGrid) {
       EXPECT_EQ(s.contains(x), inside) << "x = " << x;
     }
   }
+}
+
+// A ∩ B (the part of an angle set inside a joint's limits) against the grid: a bin counts when
+// both unions hold it.
+TEST(AngleSet, RandomIntersectionsMatchABruteForceGrid) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> start(-20, 20), unit(0, 1);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Arc> arcs[2];
+    AngleSet sets[2];
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0, count = 1 + trial % 5; i < count; ++i) {
+        const double lo = start(rng), len = unit(rng) < 0.1 ? 7.0 : 3.0 * unit(rng);
+        arcs[k].push_back({lo, lo + len});
+        sets[k].add_interval(lo, lo + len);
+      }
+    const std::vector<char> a = grid_bins(arcs[0]), b = grid_bins(arcs[1]);
+    std::int64_t both = 0;
+    for (int i = 0; i < kBins; ++i) both += a[i] && b[i];
+    const AngleSet x = sets[0].intersection(sets[1]);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_NEAR(x.measure(), both * kBinWidth, 3 * kBinWidth * (arcs[0].size() + arcs[1].size()));
+    EXPECT_NEAR(sets[1].intersection(sets[0]).measure(), x.measure(), 1e-12);
+    EXPECT_NEAR(x.intersection(x).measure(), x.measure(), 1e-12);
+    EXPECT_LE(x.measure(), std::min(sets[0].measure(), sets[1].measure()) + 1e-12);
+  }
+  EXPECT_EQ(AngleSet().intersection(AngleSet::full()).measure(), 0.0);
 }
 
 // The grid itself must be right, or the property test above proves nothing.

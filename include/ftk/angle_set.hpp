@@ -80,6 +80,22 @@ class AngleSet {
     normalized_ = false;
   }
 
+  /// A ∩ B.
+  AngleSet intersection(const AngleSet& other) const {
+    if (full_) return other;
+    if (other.full_) return *this;
+    const auto& a = arcs();
+    const auto& b = other.arcs();
+    AngleSet r;
+    for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+      const double lo = std::max(a[i].first, b[j].first);
+      const double hi = std::min(a[i].second, b[j].second);
+      if (lo <= hi) r.arcs_.push_back({lo, hi});
+      (a[i].second < b[j].second ? i : j)++;
+    }
+    return r;  // sorted and disjoint already
+  }
+
   /// Total length of the union, in [0, 2π].
   double measure() const {
     if (full_) return kTwoPi;

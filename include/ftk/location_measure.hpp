@@ -22,7 +22,8 @@ struct MeasureOptions {
 };
 
 /// Traces every manifold of x_d found from `start` (a solution, e.g. the singular
-/// configuration) and from `options.ik_starts` seeded random IK starts. Redundancy 1 only.
+/// configuration) and from `options.ik_starts` seeded random IK starts (inside the joint
+/// limits when options.trace.limits is set). Redundancy 1 only.
 template <Task T, int N>
 ManifoldMeasure measure_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
                                   const Eigen::Matrix<double, N, 1>& start,
@@ -33,7 +34,7 @@ ManifoldMeasure measure_manifolds(const Model<N>& model, const Eigen::Isometry3d
   IkSolver<T, N> ik(model);
   Random rng(Random::derive(options.seed, 0x1f));
   for (int k = 0; k < options.ik_starts; ++k) {
-    Eigen::Matrix<double, N, 1> q = rng.configuration<N>(model.dof());
+    Eigen::Matrix<double, N, 1> q = tracer.limits().template random_configuration<N>(rng, model.dof());
     if (ik.solve(x_d, q).converged()) tracer.trace_manifold(q);
   }
   return tracer.result();

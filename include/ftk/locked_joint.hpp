@@ -17,7 +17,9 @@
 //
 // Every loop is bounded (grid size, bisection depth, IK iterations, a global budget of IK
 // solves and an optional time limit); the result is deterministic for a given seed unless the
-// time limit cuts it short. Joint limits in the model are not applied: A_i is on the full circle.
+// time limit cuts it short. With options.limits, a solution counts only inside the model's
+// joint limits (JointLimits), so the bisection finds where the manifold is cut by a limit, and
+// A_i lies in joint i's arc; without, A_i is on the full circle.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,6 +35,7 @@
 #include "ftk/dh_table.hpp"
 #include "ftk/error.hpp"
 #include "ftk/ik.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/random.hpp"
@@ -56,6 +59,7 @@ struct LockedJointOptions {
   int continuation_iterations = 30;  ///< IK iterations for a warm-started (continuation) solve
   int multistart_iterations = 100;   ///< IK iterations for a cold (multi-start) solve
   double ik_tolerance = 1e-11;       ///< IK convergence, on task_distance
+  bool limits = false;  ///< only configurations inside the model's joint limits count
 };
 
 enum class LockedJointStatus {
@@ -108,6 +112,7 @@ class LockedJointSweep {
         result_(result),
         n_(model.dof()),
         ik_(model, ik_options(options)),
+        limits_(model, options.limits),
         locked_(LockMask::Constant(model.dof(), false)),
         start_time_(std::chrono::steady_clock::now()) {
     K_ = static_cast<int>(std::ceil(kTwoPi / std::clamp(options.step, 1e-5, kPi / 4) - 1e-9));
@@ -138,7 +143,8 @@ class LockedJointSweep {
       add(q);
     }
     Random rng(Random::derive(opt_.seed, 0x5eed));
-    for (int s = 0; s < opt_.seed_search && !aborted(); ++s) add(rng.configuration<N>(n_));
+    for (int s = 0; s < opt_.seed_search && !aborted(); ++s)
+      add(limits_.random_configuration<N>(rng, n_));
     ik_.options() = saved;
     result_.seeds = static_cast<int>(seeds_.size());
   }
@@ -214,16 +220,19 @@ class LockedJointSweep {
     return d;
   }
 
+  // A solution outside the joint limits (when they apply) is no solution.
   IkResult solve(JointVector& q) {
     ++result_.solves;
-    return ik_.solve(x_d_, q, locked_);
+    IkResult r = ik_.solve(x_d_, q, locked_);
+    if (r.converged() && !limits_.inside(q)) r.status = IkStatus::stalled;
+    return r;
   }
   IkResult solve_locked(JointVector& q, double at) {
     q[joint_] = at;
     ++result_.solves;
     IkResult r = ik_.solve(x_d_, q, locked_);
     q[joint_] = at;
-    if (!q.allFinite()) r.status = IkStatus::stalled;
+    if (!q.allFinite() || (r.converged() && !limits_.inside(q))) r.status = IkStatus::stalled;
     return r;
   }
 
@@ -343,7 +352,7 @@ class LockedJointSweep {
       found = solve_locked(q, at).converged();
     }
     for (int s = 0; s < opt_.multistart && !found && !aborted(); ++s) {
-      for (int l = 0; l < n_; ++l) q[l] = rng_.uniform(-kPi, kPi);
+      q = limits_.random_configuration<N>(rng_, n_);
       found = solve_locked(q, at).converged();
     }
     ik_.options().max_iterations = saved;
@@ -359,6 +368,7 @@ class LockedJointSweep {
   LockedJointResult<N>& result_;
   int n_;
   IkSolver<T, N> ik_;
+  JointLimits limits_;
   LockMask locked_;
   std::chrono::steady_clock::time_point start_time_;
   LockedJointStatus abort_ = LockedJointStatus::complete;
@@ -406,7 +416,9 @@ LockedJointResult<N> locked_joint_measure(
   }
   for (int i = 0; i < n && !sweep.aborted(); ++i) sweep.sweep_joint(i);
   result.status = sweep.abort_status();
+  const JointLimits limits(model, options.limits);
   for (int i = 0; i < n; ++i) {
+    result.sets[i] = limits.clip(i, result.sets[i]);  // drops rounding beyond a limit
     const double r = result.sets[i].measure();
     result.ranges[i] = std::isfinite(r) ? r : 0.0;
   }

@@ -27,6 +27,7 @@
 #include "ftk/data.hpp"
 #include "ftk/jacobian_derivatives.hpp"
 #include "ftk/jacobian_svd.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/random.hpp"
@@ -52,6 +53,7 @@ struct TraceOptions {
   int max_singular_points = 200;
   double cond_threshold = 10;        ///< for the fraction of arc length below it
   bool record_samples = false;       ///< keep every sample (for --trace)
+  bool limits = false;  ///< cut the manifolds where a joint reaches the model's limits
 };
 
 /// One sample of a traced manifold (kept when TraceOptions::record_samples is set).
@@ -104,7 +106,12 @@ class ManifoldTracer {
   using Transform = Eigen::Isometry3d;
 
   ManifoldTracer(const Model<N>& model, TraceOptions options = {})
-      : model_(&model), options_(options), data_(model), svd_(model.dof()), n_(model.dof()) {
+      : model_(&model),
+        options_(options),
+        limits_(model, options.limits),
+        data_(model),
+        svd_(model.dof()),
+        n_(model.dof()) {
     if (n_ != m + 1)
       throw InvalidArgument("ManifoldTracer: redundancy 1 needs n = m + 1 joints (n = " +
                             std::to_string(n_) + ", m = " + std::to_string(m) + ")");
@@ -124,6 +131,7 @@ class ManifoldTracer {
 
   const ManifoldMeasure& result() const { return result_; }
   const TraceOptions& options() const { return options_; }
+  const JointLimits& limits() const { return limits_; }
 
   /// Distance (on the torus) from q to the traced polylines; it stops at the first sample or
   /// segment closer than `enough` (and returns that distance).
@@ -152,7 +160,7 @@ class ManifoldTracer {
   /// Traces the whole manifold through q (a solution of f(q) = x_d), with all its branches.
   /// Returns false, tracing nothing, when q lies on a manifold traced before or is no solution.
   bool trace_manifold(JointVector q, double on_traced_tolerance = 2e-3) {
-    if (!q.allFinite() || !correct(q, 0.1)) return false;
+    if (!q.allFinite() || !correct(q, 0.1) || !limits_.inside(q)) return false;
     if (distance_to_traced(q, on_traced_tolerance) < on_traced_tolerance) return false;
     if (sigma_ratio() < kSetRatio && singular_set_of(q) >= 0) return false;
     const int manifold = static_cast<int>(parent_.size());
@@ -185,6 +193,8 @@ class ManifoldTracer {
                      false);
     }
     result_.manifolds = count_manifolds();
+    if (limits_.any())  // parabola-refined extremes may overshoot a limit by rounding
+      for (int i = 0; i < n_; ++i) result_.sets[i] = limits_.clip(i, result_.sets[i]);
     return true;
   }
 
@@ -270,7 +280,8 @@ class ManifoldTracer {
   // at the result. The iterations solve J Jᵀ y = e by Cholesky, with a damping of
   // 1e-12·tr(J Jᵀ) that keeps it defined at singular points (a tenth of the cost of an SVD); the
   // SVD runs once, at the end, unless the caller only asks in_singular_set() afterwards.
-  bool correct(JointVector& q, double max_step, bool svd = true) {
+  // With `locked` ≥ 0 that joint stays where it is (its column of J is left out).
+  bool correct(JointVector& q, double max_step, bool svd = true, int locked = -1) {
     bool converged = false;
     for (int it = 0; it <= options_.corrector_iterations; ++it) {
       compute_kinematics(*model_, data_, q);
@@ -280,7 +291,8 @@ class ManifoldTracer {
       }
       if (it == options_.corrector_iterations) break;
       const Eigen::Matrix<double, m, 1> e = task_error<T>(x_d_, data_.tool);
-      const Eigen::Matrix<double, m, N> J = task_jacobian<T>(data_);
+      Eigen::Matrix<double, m, N> J = task_jacobian<T>(data_);
+      if (locked >= 0) J.col(locked).setZero();
       Eigen::Matrix<double, m, m> JJt = J * J.transpose();
       JJt.diagonal().array() += 1e-12 * JJt.trace() + 1e-300;
       const Eigen::Matrix<double, m, 1> y = JJt.llt().solve(e);
@@ -305,6 +317,31 @@ class ManifoldTracer {
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m, m>>(JJt, Eigen::EigenvaluesOnly)
             .eigenvalues();  // ascending
     return !(lambda[m - 1] > 0) || lambda[0] < kSetRatio * kSetRatio * lambda[m - 1];
+  }
+
+  // If the step from q (inside the limits) to next leaves them, moves next back to where the
+  // first joint reaches its limit: the linear estimate, then Newton with that joint held at
+  // the limit, so that the cut point lies on the manifold and the joint exactly at its limit.
+  // Returns whether it cut; svd_ is at next afterwards when it did.
+  bool cut_at_limit(const JointVector& q, JointVector& next) {
+    if (!limits_.any()) return false;
+    int joint = -1;
+    const JointVector d = next - q;
+    const double t = limits_.fraction_inside(q, d, &joint);
+    if (t >= 1) return false;
+    JointVector cut = q + t * d;
+    const double u = limits_.unwrap(joint, q[joint]);
+    cut[joint] = q[joint] + ((u + d[joint] > limits_.upper(joint) ? limits_.upper(joint)
+                                                                 : limits_.lower(joint)) -
+                             u);
+    JointVector refined = cut;
+    if (correct(refined, std::max(d.norm(), options_.step_min), true, joint) &&
+        limits_.inside(refined))
+      cut = refined;
+    else
+      evaluate(cut);
+    next = cut;
+    return true;
   }
 
   // d σ_m / d s along the unit tangent t, at the point svd_ was computed at.
@@ -490,10 +527,15 @@ class ManifoldTracer {
     const int index = static_cast<int>(nodes_.size()) - 1;
     for (std::size_t c = 0; c < nodes_[index].dirs.size(); ++c)
       (nodes_[index].singular_set[c] ? last : queue).push_back({index, int(c)});
-    // The probes stand at distance ρ from the point: cover that short leg too.
-    for (std::size_t c = 0; c < nodes_[index].dirs.size(); ++c)
-      for (int i = 0; i < n_; ++i)
-        result_.sets[i].add_step(s_point[i], nodes_[index].starts[c][i]);
+    // The probes stand at distance ρ from the point: cover that short leg too, up to a limit
+    // it crosses (linearly: ρ is small); a branch that starts outside the limits is not traced.
+    for (std::size_t c = 0; c < nodes_[index].dirs.size(); ++c) {
+      Node& nd = nodes_[index];
+      const JointVector leg = nd.starts[c] - s_point;
+      const double t = limits_.inside(s_point) ? limits_.fraction_inside(s_point, leg) : 0.0;
+      if (t < 1) nd.visited[c] = true;
+      for (int i = 0; i < n_; ++i) result_.sets[i].add_step(s_point[i], s_point[i] + t * leg[i]);
+    }
     return index;
   }
 
@@ -550,13 +592,13 @@ class ManifoldTracer {
           if (dist < 2.5 * gamma || ratio <= options_.singular_tolerance) {
             JointVector sq = q;
             if (locate_singular(sq, t, std::max(3 * gamma, 4 * options_.step_min))) {
+              const bool cut = cut_at_limit(q, sq);  // a limit before the singular point
               const double ds = (sq - q).norm();
               cover_step(cov, q, sq, ds);
               s += ds;
-              record(sq, manifold, branch, s, kInf);
-              dexterity(sq, kInf, cond, ds);
-              const int node = add_node(sq, manifold, queue, last);
-              mark_arrival(node, t);
+              record(sq, manifold, branch, s, cut ? condition() : kInf);
+              dexterity(sq, cut ? condition() : kInf, cond, ds);
+              if (!cut) mark_arrival(add_node(sq, manifold, queue, last), t);
               break;
             }
             evaluate(q);
@@ -585,11 +627,16 @@ class ManifoldTracer {
         break;
       }
       ++result_.steps;
+      const bool cut = cut_at_limit(q, next);
       const double ds = (next - q).norm();
       const double cond_next = condition();
       cover_step(cov, q, next, ds);
       dexterity(next, cond_next, cond, ds);
       s += ds;
+      if (cut) {  // the manifold ends at a joint limit
+        record(next, manifold, branch, s, cond_next);
+        break;
+      }
       // Closed on the regular start point?
       if (may_close) {
         const JointVector pa = wrapped(start - q), ab = next - q;
@@ -635,13 +682,15 @@ class ManifoldTracer {
       }
       JointVector next = q + gamma * t;
       if (!correct(next, gamma)) break;
+      const bool cut = cut_at_limit(q, next);
       const JointVector d = next - q;
       const double ds = d.norm();
-      if (ds < 0.25 * gamma || d.dot(t) < 0.5 * ds) break;
+      if (!cut && (ds < 0.25 * gamma || d.dot(t) < 0.5 * ds)) break;
       ++result_.steps;
       cover_step(cov, q, next, ds);
       s += ds;
       record(next, manifold, branch, s, condition());
+      if (cut) break;
       t = d / ds;
       q = next;
     }
@@ -650,6 +699,7 @@ class ManifoldTracer {
 
   const Model<N>* model_;
   TraceOptions options_;
+  JointLimits limits_;
   Data<N> data_;
   JacobianSvd<T, N> svd_;
   int n_;

@@ -28,6 +28,7 @@
 #include "ftk/error.hpp"
 #include "ftk/ik.hpp"
 #include "ftk/jacobian_svd.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/random.hpp"
@@ -50,6 +51,7 @@ struct RangeEstimateOptions {
   bool all_joints = false;  ///< count every joint's sweep on every run (a tighter lower bound)
                             ///< instead of joint i on its own runs only (the source's eq. 7)
   std::uint64_t seed = 1;
+  bool limits = false;  ///< runs stop at the model's joint limits (a start outside is skipped)
 };
 
 enum class RangeEstimateStatus {
@@ -94,6 +96,7 @@ class RangeEstimator {
         data_(model),
         svd_(model.dof()),
         ik_(model),
+        limits_(model, options.limits),
         P_(model.dof(), model.dof()),
         lo_(model.dof()),
         hi_(model.dof()) {
@@ -123,6 +126,7 @@ class RangeEstimator {
 
   /// All runs (every joint, both signs) from one start on the manifold.
   void run_start(const JointVector& start) {
+    if (!limits_.inside(start)) return;
     ++result_.starts;
     for (int i = 0; i < n_; ++i)
       for (int sign : {+1, -1}) run(start, i, sign);
@@ -147,7 +151,8 @@ class RangeEstimator {
       const IkResult r = ik_.solve(x_d_, trial);
       const double advance = sign * (trial[i] - theta[i]);
       const double moved = (trial - theta).norm();
-      if (r.converged() && trial.allFinite() && advance > 0 && moved <= 2 * gamma) {
+      if (r.converged() && trial.allFinite() && advance > 0 && moved <= 2 * gamma &&
+          limits_.inside(trial)) {
         theta = trial;
         lo_ = lo_.cwiseMin(theta);
         hi_ = hi_.cwiseMax(theta);
@@ -171,6 +176,7 @@ class RangeEstimator {
   Data<N> data_;
   JacobianSvd<T, N> svd_;
   IkSolver<T, N> ik_;
+  JointLimits limits_;
   Projector P_;
   JointVector lo_, hi_;
 };
@@ -227,7 +233,9 @@ RangeEstimate estimate_ranges(const Model<N>& model, const Eigen::Isometry3d& x_
     if (have) estimator.run_start(found);
   }
   result.status = result.starts > 0 ? RangeEstimateStatus::ok : RangeEstimateStatus::no_start;
+  const JointLimits limits(model, options.limits);
   for (int i = 0; i < n; ++i) {
+    result.sets[i] = limits.clip(i, result.sets[i]);
     const double r = result.sets[i].measure();
     result.ranges[i] = std::isfinite(r) ? r : 0.0;
   }

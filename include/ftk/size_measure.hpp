@@ -10,6 +10,7 @@
 
 #include "ftk/data.hpp"
 #include "ftk/jacobian_svd.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/location_measure.hpp"
 #include "ftk/locked_joint.hpp"
@@ -33,13 +34,16 @@ struct SizeOptions {
   RangeEstimateOptions eq7;    ///< eq. 7 estimate (r ≥ 2)
   bool verify_locked = false;  ///< r = 1: also run the locked-joint sweep
   bool with_eq7 = true;        ///< r ≥ 2 and method standard: also report the eq. 7 figure
+  bool limits = false;  ///< apply the model's joint limits (JointLimits): every measure keeps
+                        ///< to them and the optimum is the sum of the limit widths
 };
 
 struct SizeReport {
   int redundancy = 0;
   double size = 0;
   Eigen::VectorXd ranges;
-  double optimal_size = 0;  ///< n·2π
+  double optimal_size = 0;  ///< n·2π, or Σ limit widths with SizeOptions::limits
+  bool limits = false;      ///< the joint limits were applied
   int manifolds = 0;
   int singular_points = 0;
   double min_cond = kInf;
@@ -58,12 +62,15 @@ struct SizeReport {
 /// Measures the location f(q) from the configuration q on one of its manifolds.
 template <Task T, int N>
 SizeReport measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>& q,
-                        const SizeOptions& options = {}) {
+                        const SizeOptions& options_in = {}) {
+  SizeOptions options = options_in;
+  options.manifolds.trace.limits = options.locked.limits = options.eq7.limits = options.limits;
   constexpr int m = TaskTraits<T>::m;
   const int n = model.dof();
   SizeReport report;
   report.redundancy = n - m;
-  report.optimal_size = n * kTwoPi;
+  report.optimal_size = JointLimits(model, options.limits).optimum(n);
+  report.limits = options.limits;
   report.ranges = Eigen::VectorXd::Zero(n);
   Data<N> data(model);
   forward_kinematics(model, data, q);
