@@ -143,9 +143,11 @@ TEST(UrdfChain, XmlScanSkipsCommentsAndFindsPositions) {
 
 // ---- malformed and unsupported input --------------------------------------------------------
 
-TEST(UrdfChainErrors, MissingFile) {
+TEST(UrdfChainErrors, MissingFileOrDirectory) {
   expect_parse_error([] { read_chain("/nonexistent/robot.urdf"); }, 0, 0,
-                     {"/nonexistent/robot.urdf: error: cannot open the file"});
+                     {"/nonexistent/robot.urdf: error: no such file"});
+  expect_parse_error([] { read_chain(FTK_TEST_DATA_DIR "/urdf"); }, 0, 0,
+                     {"/urdf: error: is a directory, not a URDF file"});
 }
 
 TEST(UrdfChainErrors, EmptyFile) {

@@ -14,9 +14,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <system_error>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -25,6 +22,7 @@
 #include "ftk/dh_table.hpp"
 #include "ftk/error.hpp"
 #include "ftk/io/number_format.hpp"
+#include "ftk/io/text_file.hpp"
 
 namespace ftk::io {
 
@@ -257,18 +255,7 @@ inline DhTable parse_dh_csv(std::string_view text, const std::string& file) {
 
 /// Reads a DH CSV file.
 inline DhTable read_dh_csv(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ParseError(path, 0, 0, "is a directory, not a DH CSV file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw ParseError(path, 0, 0,
-                     std::filesystem::exists(path, ec) ? "cannot open the file"
-                                                       : "no such file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ParseError(path, 0, 0, "cannot read the file");
-  return parse_dh_csv(buffer.str(), path);
+  return parse_dh_csv(read_text_file(path, "a DH CSV file"), path);
 }
 
 /// DH CSV text for a table, with round-trip precision; reads back to the same doubles.

@@ -28,17 +28,16 @@
 #include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ftk/dh_table.hpp"
 #include "ftk/error.hpp"
+#include "ftk/io/text_file.hpp"
 #include "ftk/urdf/detail/xml_scan.hpp"
 
 namespace ftk::urdf {
@@ -499,12 +498,7 @@ inline Chain parse_chain(std::string_view text, const std::string& file,
 /// Reads a URDF file and extracts its chain (see parse_chain).
 inline Chain read_chain(const std::string& path, const std::string& base_link = "",
                         const std::string& tip_link = "") {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, 0, "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw ParseError(path, 0, 0, "cannot read the file");
-  return parse_chain(buffer.str(), path, base_link, tip_link);
+  return parse_chain(io::read_text_file(path, "a URDF file"), path, base_link, tip_link);
 }
 
 }  // namespace ftk::urdf
