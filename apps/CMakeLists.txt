@@ -5,6 +5,14 @@ set(_ftk_app_defs
   FTK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FTK_DATA_DIR_FROM_BIN="../${CMAKE_INSTALL_DATADIR}/ftk")
 
+# --urdf (robot_input.hpp) where the optional ftk::urdf target exists.
+function(_ftk_app_urdf app)
+  if(TARGET ftk::urdf)
+    target_link_libraries(${app} PRIVATE ftk::urdf)
+    target_compile_definitions(${app} PRIVATE FTK_HAVE_URDF=1)
+  endif()
+endfunction()
+
 # The size measure of every tool shape (tool_shapes.hpp), compiled once for both tools: one
 # generated translation unit per task, so that they compile in parallel.
 set(_ftk_tools_core_srcs "")
@@ -70,10 +78,7 @@ add_executable(ftk_design ${_ftk_design_srcs} $<TARGET_OBJECTS:ftk_tools_core>)
 target_include_directories(ftk_design PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ftk_design PRIVATE ftk::ftk CLI11::CLI11 Threads::Threads ftk_warnings)
 target_compile_definitions(ftk_design PRIVATE ${_ftk_app_defs})
-if(TARGET ftk::urdf)
-  target_link_libraries(ftk_design PRIVATE ftk::urdf)
-  target_compile_definitions(ftk_design PRIVATE FTK_HAVE_URDF=1)
-endif()
+_ftk_app_urdf(ftk_design)
 if(TARGET ftk::nlopt AND EXISTS "${PROJECT_SOURCE_DIR}/include/ftk/design/nlopt_backend.hpp")
   target_link_libraries(ftk_design PRIVATE ftk::nlopt)
   target_compile_definitions(ftk_design PRIVATE FTK_HAVE_NLOPT=1)

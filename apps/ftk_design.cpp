@@ -17,9 +17,7 @@
 #include "ftk/io/atomic_file.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/version.hpp"
-#ifdef FTK_HAVE_URDF
-#include "ftk/urdf/urdf.hpp"
-#endif
+#include "robot_input.hpp"
 
 namespace {
 
@@ -49,7 +47,9 @@ int run(int argc, char** argv) {
       "row per design.",
       "ftk_design"};
   app.set_version_flag("--version", std::string("ftk_design ") + FTK_VERSION_STRING);
-  std::string dh_path, urdf_path, base_link, tip_link, task_text, out_path, out_dir;
+  ftk::app::RobotInput input;
+  input.add_options(app, "Baseline robot");
+  std::string task_text, out_path, out_dir;
   std::string backend = "coordinate", free_text = "a,d,alpha", fix_text, measure_text = "eq7";
   unsigned long long seed = 1;
   int restarts = 1, threads = 1;
@@ -57,13 +57,6 @@ int run(int argc, char** argv) {
   long max_evaluations = 20000;
   int max_sweeps = 400, ik_starts = 16;
   bool quiet = false;
-  auto* dh = app.add_option("--dh", dh_path, "Baseline robot as DH CSV (installed baselines are found by name, e.g. baselines/4dof.csv)")
-                 ->type_name("FILE");
-  auto* urdf = app.add_option("--urdf", urdf_path, "Baseline robot as URDF (the chain --base to --tip)")
-                   ->type_name("FILE");
-  dh->excludes(urdf);
-  app.add_option("--base", base_link, "URDF: first link of the chain (default: the root)")->needs(urdf);
-  app.add_option("--tip", tip_link, "URDF: last link of the chain (default: the single leaf)")->needs(urdf);
   app.add_option("--task", task_text, "position, pose, orientation or planar (default: the file's '# task:', else pose)")
       ->check(CLI::IsMember({"position", "pose", "orientation", "planar"}));
   app.add_option("--seed", seed, "Seed of every random choice; restart k uses a seed derived from it and k")
@@ -99,24 +92,12 @@ int run(int argc, char** argv) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
     throw ftk::app::UsageError(e.what());
   }
-  if (dh_path.empty() && urdf_path.empty()) throw ftk::app::UsageError("give the baseline with --dh FILE or --urdf FILE");
-
-  ftk::DhTable table;
-  std::string source;
-  if (!urdf_path.empty()) {
-#ifdef FTK_HAVE_URDF
-    source = ftk::app::resolve_data_file(urdf_path, argv[0]);
-    table = ftk::urdf::load_dh_table(source, base_link, tip_link);
-#else
-    throw ftk::app::UsageError("--urdf: this ftk_design was built without URDF support");
-#endif
-  } else {
-    source = ftk::app::resolve_data_file(dh_path, argv[0]);
-    table = ftk::io::read_dh_csv(source);
-  }
+  ftk::app::Robot robot = input.load(argv[0], "ftk_design");
+  ftk::DhTable& table = robot.table;
   const ftk::Task task = !task_text.empty() ? *ftk::parse_task(task_text) : table.task.value_or(ftk::Task::pose);
   table.task = task;
-  if (!ftk::Model<>(table).all_revolute()) throw ftk::InvalidArgument(source + ": ftk_design needs revolute joints only");
+  if (!ftk::Model<>(table).all_revolute())
+    throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
   if (backend != "coordinate") {
 #ifdef FTK_HAVE_NLOPT
     try {
@@ -217,8 +198,9 @@ int run(int argc, char** argv) {
         const ftk::design::DesignResult& r = designs[k].result;
         if (r.table.dof() == 0) continue;
         const std::string stem = out_dir + "/design_" + std::to_string(k + 1);
-        const std::string note = "ftk_design " FTK_VERSION_STRING " from " + source + ", design " +
-                                 std::to_string(k + 1) + " (" + ftk::design::to_string(r.status) +
+        const std::string note = "ftk_design " FTK_VERSION_STRING " from " + robot.description +
+                                 ", design " + std::to_string(k + 1) + " (" +
+                                 ftk::design::to_string(r.status) +
                                  "), size " + ftk::io::format_double(r.size) + " of " +
                                  ftk::io::format_double(r.optimal_size) +
                                  "; theta_deg is the singular configuration measured";
