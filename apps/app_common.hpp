@@ -29,7 +29,7 @@ namespace ftk::app {
 enum ExitCode : int {
   kExitOk = 0,
   kExitInternal = 1,  ///< a bug or an unexpected failure
-  kExitUsage = 2,     ///< bad command line: unknown option, missing --dh, bad --q or --task
+  kExitUsage = 2,     ///< bad command line: unknown option, no --dh/--urdf, bad --q or --task
   kExitInput = 3,     ///< the input file is missing, unreadable, malformed or not a valid robot
   kExitOutput = 4,    ///< an output could not be written
 };
@@ -38,8 +38,8 @@ inline constexpr const char* kExitCodeHelp =
     "Exit codes:\n"
     "  0  success\n"
     "  1  internal error\n"
-    "  2  usage error (bad option, missing --dh, bad --q or --task)\n"
-    "  3  input error (DH file missing, unreadable, malformed or not a valid robot)\n"
+    "  2  usage error (bad option, no --dh or --urdf, bad --q or --task)\n"
+    "  3  input error (robot file missing, unreadable, malformed or not a valid robot)\n"
     "  4  output error (could not write the results)\n";
 
 /// A command-line mistake the parser cannot see (e.g. --q with the wrong number of angles).

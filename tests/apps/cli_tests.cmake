@@ -110,7 +110,8 @@ ftk_cli_test(analyze.dynamic_dof ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/data/twe
   HEADER "${_pose_header}" VALUES dof=12 task=pose)
 
 # ---- usage errors: exit code 2 ------------------------------------------------------------------
-ftk_cli_test(analyze.no_dh RC 2 STDERR "^ftk_analyze: --dh is required")
+ftk_cli_test(analyze.no_dh RC 2 STDOUT "^$"
+  STDERR "^ftk_analyze: give the robot with --dh FILE or --urdf FILE\n")
 ftk_cli_test(analyze.unknown_option RC 2 ARGS --dh "${_baselines}/pa10.csv" --frobnicate
   STDERR "^ftk_analyze: .*--frobnicate")
 ftk_cli_test(analyze.bad_task RC 2 ARGS --dh "${_baselines}/pa10.csv" --task posture
