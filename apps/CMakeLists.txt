@@ -1,6 +1,7 @@
 find_package(CLI11 2.0 REQUIRED CONFIG)
 
-# Where an installed tool looks for `baselines/NAME.csv` when no such local file exists.
+# Where an installed tool looks for `baselines/NAME.csv` and `robots/NAME.urdf` when no such
+# local file exists.
 set(_ftk_app_defs
   FTK_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   FTK_DATA_DIR_FROM_BIN="../${CMAKE_INSTALL_DATADIR}/ftk")

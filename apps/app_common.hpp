@@ -79,18 +79,19 @@ inline std::vector<std::filesystem::path> data_dirs(const char* argv0) {
 }
 
 /// The file a user means by `path`: the path itself if it exists; otherwise, for a relative
-/// path, the first of <data dir>/<path> and <data dir>/baselines/<path> that exists, so that
-/// `--dh baselines/4dof.csv` and `--dh 4dof.csv` find the shipped baselines from anywhere.
+/// path, the first of <data dir>/<path>, <data dir>/baselines/<path> and <data dir>/robots/<path>
+/// that exists, so that `--dh baselines/4dof.csv`, `--dh 4dof.csv` and `--urdf
+/// robots/kuka_iiwa7.urdf` find the shipped files from anywhere.
 /// Throws ParseError "no such file" naming every place it looked.
 inline std::string resolve_data_file(const std::string& path, const char* argv0) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(path, ec) || path.empty()) return path;
   const fs::path p(path);
-  if (p.is_absolute()) return path;  // read_dh_csv reports it
+  if (p.is_absolute()) return path;  // the reader reports it
   std::string tried;
   for (const fs::path& dir : data_dirs(argv0)) {
-    for (const fs::path& candidate : {dir / p, dir / "baselines" / p}) {
+    for (const fs::path& candidate : {dir / p, dir / "baselines" / p, dir / "robots" / p}) {
       if (fs::is_regular_file(candidate, ec)) return candidate.string();
       tried += (tried.empty() ? "" : ", ") + candidate.string();
     }

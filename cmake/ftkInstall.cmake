@@ -1,4 +1,5 @@
-# Install rules: headers, the apps into bin/, the baselines into share/ftk/baselines/, and a
+# Install rules: headers, the apps into bin/, the baselines and the robots' URDFs into
+# share/ftk/baselines/ and share/ftk/robots/ (where the tools look them up), and a
 # CMake package so that `find_package(ftk CONFIG REQUIRED [COMPONENTS urdf nlopt])` works.
 # The core and each optional part have export files of their own, so a user of the core needs
 # neither urdfdom nor NLopt on their machine.
@@ -9,6 +10,7 @@ set(FTK_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/ftk" CACHE STRING
 
 install(DIRECTORY include/ftk DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(DIRECTORY data/baselines/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ftk/baselines")
+install(DIRECTORY data/robots/ DESTINATION "${CMAKE_INSTALL_DATADIR}/ftk/robots")
 
 install(TARGETS ftk EXPORT ftkTargets)
 install(EXPORT ftkTargets NAMESPACE ftk:: DESTINATION "${FTK_INSTALL_CMAKEDIR}")
