@@ -7,10 +7,13 @@ set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 
 # ftk_cli_test(NAME [EXE path] [RC n] [ARGS a...] [STDOUT re] [STDERR re] [HEADER h]
 #              [VALUES check...] [WORKDIR dir] [COPY src=dst] [REMOVE f] [FIXTURE f]
-#              [FILE f [FILE_MATCHES re]] [SAME_AS args...] [IGNORE columns...])
+#              [SETUP f] [SAVE file] [FILE f [FILE_MATCHES re]] [SAME_AS args...]
+#              [IGNORE columns...])
+# FIXTURE: the fixture the test needs; SETUP: the fixture it sets up (e.g. a file it SAVEs
+# stdout to, relative to WORKDIR).
 function(ftk_cli_test name)
   cmake_parse_arguments(PARSE_ARGV 1 T ""
-    "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE;FILE;FILE_MATCHES"
+    "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE;SETUP;SAVE;FILE;FILE_MATCHES"
     "ARGS;VALUES;SAME_AS;IGNORE")
   if(NOT T_EXE)
     set(T_EXE "$<TARGET_FILE:ftk_analyze>")
@@ -47,9 +50,15 @@ function(ftk_cli_test name)
   if(T_VALUES)
     list(APPEND _defs "-DEXPECT_VALUES=${_values}")
   endif()
+  if(T_SAVE)
+    list(APPEND _defs "-DSAVE_STDOUT=${T_SAVE}")
+  endif()
   add_test(NAME cli.${name} COMMAND "${CMAKE_COMMAND}" ${_defs} -P "${_run}")
   if(T_FIXTURE)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_FIXTURE})
+  endif()
+  if(T_SETUP)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_SETUP})
   endif()
 endfunction()
 
@@ -220,4 +229,149 @@ ftk_cli_test(design.bad_file EXE "${_design}" RC 3 ARGS --dh "${CMAKE_CURRENT_SO
 if(FTK_HAVE_NLOPT)
   ftk_cli_test(design.nlopt_4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
     --backend nlopt:neldermead VALUES backend=nlopt:neldermead status=optimal "fraction>0.999")
+endif()
+
+# ---- URDF input: --urdf, --base, --tip, --to-dh (ftk::urdf) ------------------------------------
+# Expected poses and singular values: tests/apps/urdf_reference.py, which composes the URDF's own
+# <origin>s and <axis>es in 50-digit arithmetic (no DH conversion, no ftk code); ±1e-12.
+if(FTK_HAVE_URDF)
+  set(_iiwa "${PROJECT_SOURCE_DIR}/data/robots/kuka_iiwa7.urdf")
+  set(_urdf_data "${CMAKE_CURRENT_SOURCE_DIR}/data/urdf")
+  # The KUKA iiwa from 'world' to the default tip 'tcp': fixed joints at both ends, a gripper
+  # mounted turned by -22.5 deg with its tool centre point, prismatic fingers beside the tcp.
+  set(_iiwa_q "20,-35,50,-70,30,45,-15")
+  set(_iiwa_values dof=7 task=pose
+    "x~-0.1795748926475778:-0.1795748926455778" "y~0.4599651188913389:0.4599651188933389"
+    "z~0.8938973285348041:0.8938973285368041" "qw~0.6208058224799003:0.6208058224819003"
+    "qx~-0.6605887724665486:-0.6605887724645486" "qy~0.3418032974632161:0.3418032974652161"
+    "qz~0.2477763312109648:0.2477763312129648" "sigma_1~1.823748744792695:1.823748744794695"
+    "sigma_2~1.656937832294462:1.656937832296462" "sigma_3~1.405137123775059:1.405137123777059"
+    "sigma_4~0.3925909871927892:0.3925909871947892" "sigma_5~0.2891398211251103:0.2891398211271103"
+    "sigma_6~0.1435809255050438:0.1435809255070438")
+  ftk_cli_test(analyze.urdf_iiwa ARGS --urdf "${_iiwa}" --q ${_iiwa_q} --kinematics-only
+    HEADER "${_pose_header}" VALUES ${_iiwa_values})
+  # --to-dh: KUKA's published DH parameters (the URDF's header comment), the gripper's 0.1034 m
+  # and -22.5 deg folded into the last row, the limits in degrees. Saved for the tests below.
+  set(_iiwa_csv "${_cli_work}/analyze.urdf_to_dh/iiwa.csv")
+  ftk_cli_test(analyze.urdf_to_dh ARGS --urdf "${_iiwa}" --to-dh SAVE iiwa.csv SETUP iiwa_csv
+    STDOUT "^# ftk_analyze [^\n]* the chain from link 'world' to link 'tcp' of [^\n]*kuka_iiwa7\\.urdf \\(robot 'kuka_iiwa7'\\)\nalpha_deg,a_m,d_m,theta_deg,offset_deg,min_deg,max_deg\n-90,0,0\\.34,0,0,-170,170\n90,0,0,0,0,-120,120\n90,0,0\\.4,0,0,-170,170\n-90,0,0,0,0,-120,120\n-90,0,0\\.4,0,0,-170,170\n90,0,0,0,0,-120,120\n0,0,0\\.2294,0,-22\\.5,-175,175\n$")
+  # The printed table, read back by --dh: the same pose and singular values...
+  ftk_cli_test(analyze.urdf_to_dh_reads_back FIXTURE iiwa_csv
+    ARGS --dh "${_iiwa_csv}" --q ${_iiwa_q} --kinematics-only
+    HEADER "${_pose_header}" VALUES ${_iiwa_values})
+  # ...the same full measure, digit for digit...
+  ftk_cli_test(analyze.urdf_measure_same_as_dh FIXTURE iiwa_csv
+    ARGS --urdf "${_iiwa}" --q ${_iiwa_q} VALUES "size>0" "manifolds>0"
+    SAME_AS --dh "${_iiwa_csv}" --q ${_iiwa_q})
+  # ...and ftk_design takes it as it takes the URDF.
+  ftk_cli_test(design.urdf_to_dh_baseline EXE "${_design}" FIXTURE iiwa_csv
+    ARGS --dh "${_iiwa_csv}" --max-evaluations 3 --quiet
+    SAME_AS --urdf "${_iiwa}" --max-evaluations 3 --quiet IGNORE seconds)
+  # A chain with a rotated mount (# base:), skew, parallel and intersecting axes and a turned
+  # tool frame (# tool:): both paths within 1e-12 of the URDF's own kinematics.
+  set(_awkward_q "10,20,30,40,50,60,70")
+  set(_awkward_values dof=7
+    "x~0.7770595356019093:0.7770595356039093" "y~-0.04060458888222637:-0.04060458888022637"
+    "z~1.252281411150703:1.252281411152703" "qw~0.714682644095843:0.714682644097843"
+    "qx~-0.007336178100685031:-0.007336178098685031" "qy~0.289062412402054:0.289062412404054"
+    "qz~-0.6368813236817637:-0.6368813236797637" "sigma_1~2.20755334568061:2.20755334568261"
+    "sigma_2~1.517964802521703:1.517964802523703" "sigma_3~1.165850634796913:1.165850634798913"
+    "sigma_4~0.3352953025676733:0.3352953025696733" "sigma_5~0.09422663122017896:0.09422663122217896"
+    "sigma_6~0.001143369365377051:0.001143369367377051")
+  ftk_cli_test(analyze.urdf_awkward ARGS --urdf "${_urdf_data}/awkward.urdf" --q ${_awkward_q}
+    --kinematics-only VALUES ${_awkward_values})
+  ftk_cli_test(analyze.urdf_awkward_to_dh ARGS --urdf "${_urdf_data}/awkward.urdf" --to-dh
+    SAVE awkward.csv SETUP awkward_csv STDOUT "\n# base: [^\n]+\n# tool: [^\n]+\nalpha_deg,")
+  ftk_cli_test(analyze.urdf_awkward_reads_back FIXTURE awkward_csv
+    ARGS --dh "${_cli_work}/analyze.urdf_awkward_to_dh/awkward.csv" --q ${_awkward_q}
+    --kinematics-only VALUES ${_awkward_values})
+  # --to-dh writes --q into theta_deg and --task into '# task:'; with --dh it echoes the table.
+  ftk_cli_test(analyze.urdf_to_dh_q_task ARGS --urdf "${_iiwa}" --base iiwa_link_0
+    --tip iiwa_link_ee --to-dh --q 1,2,3,4,5,6,7 --task position
+    STDOUT "\n# task: position\nalpha_deg,a_m,d_m,theta_deg,min_deg,max_deg\n-90,0,0\\.34,1,-170,170\n.*\n0,0,0\\.126,7,-175,175\n$")
+  ftk_cli_test(analyze.dh_to_dh ARGS --dh "${_baselines}/pa10.csv" --to-dh
+    STDOUT "\n# task: pose\nalpha_deg,a_m,d_m,theta_deg\n-90,0,0,0\n90,0,0,0\n-90,0,0\\.45,90\n90,0,0,154\\.16\n-90,0,0\\.5,90\n90,0,0,0\n0,0,0\\.45,0\n$")
+  # An explicit tip resolves a branch; shipped robots are found by name from anywhere.
+  ftk_cli_test(analyze.urdf_branch_tip ARGS --urdf "${_urdf_data}/branch.urdf" --tip right_hand
+    --kinematics-only VALUES dof=2 "x~0.299999999999:0.300000000001" "y~-0.200000000001:-0.199999999999")
+  ftk_cli_test(analyze.robot_lookup_source ARGS --urdf robots/kuka_iiwa7.urdf --q ${_iiwa_q}
+    --kinematics-only VALUES ${_iiwa_values})
+  ftk_cli_test(analyze.robot_lookup_bare_name ARGS --urdf kuka_iiwa7.urdf --kinematics-only
+    VALUES dof=7 "z~1.369399999999:1.369400000001")
+
+  # Every malformed or unsupported file: exit code 3, the file (and line:column where there is
+  # one) in the message, nothing on stdout.
+  function(ftk_urdf_error name file pattern)
+    ftk_cli_test(analyze.urdf_error_${name} RC 3 ARGS --urdf "${file}" ${ARGN} STDOUT "^$"
+      STDERR "^ftk_analyze: ${pattern}")
+  endfunction()
+  ftk_urdf_error(missing no/such/arm.urdf "no/such/arm\\.urdf: error: no such file \\(nor ")
+  ftk_urdf_error(directory "${_urdf_data}" "[^\n]*/urdf: error: is a directory, not a URDF file\n$")
+  ftk_urdf_error(not_xml "${_urdf_data}/not_xml.urdf"
+    "[^\n]*/not_xml\\.urdf:1:1: error: not an XML document \\(expected '<', found '#'\\)\n$")
+  ftk_urdf_error(malformed "${_urdf_data}/malformed.urdf" "[^\n]*/malformed\\.urdf:4:3: error: malformed XML")
+  ftk_urdf_error(no_robot "${_urdf_data}/no_robot.urdf"
+    "[^\n]*/no_robot\\.urdf:2:1: error: the document element is <sdf>, expected <robot>\n$")
+  ftk_urdf_error(branch "${_urdf_data}/branch.urdf"
+    "[^\n]*/branch\\.urdf: error: the tip link is ambiguous: [^\n]*'left_hand' \\(2 joints\\), 'right_hand' \\(2 joints\\); name the tip link\n$")
+  ftk_urdf_error(cycle "${_urdf_data}/cycle.urdf"
+    "[^\n]*/cycle\\.urdf:13:3: error: link 'l1' is the child of joint 'j1' and of joint 'back'")
+  ftk_urdf_error(prismatic "${_urdf_data}/prismatic.urdf"
+    "[^\n]*/prismatic\\.urdf:11:3: error: joint 'slide' is prismatic and the chain below link 'base' continues through it")
+  ftk_urdf_error(prismatic_in_chain "${_urdf_data}/prismatic.urdf" "[^\n]*/prismatic\\.urdf:11:3: error: joint 'slide' is prismatic; "
+    --tip l2 --to-dh)
+  ftk_urdf_error(zero_axis "${_urdf_data}/zero_axis.urdf"
+    "[^\n]*/zero_axis\\.urdf:12:5: error: joint 'j2' has a zero or non-finite <axis>")
+  ftk_urdf_error(unknown_base "${_iiwa}"
+    "[^\n]*/kuka_iiwa7\\.urdf: error: no link named 'hand' for the base \\(links: [^\n]*'iiwa_link_0'"
+    --base hand --to-dh)
+  ftk_urdf_error(unknown_tip "${_iiwa}"
+    "[^\n]*/kuka_iiwa7\\.urdf: error: no link named 'hand' for the tip \\(links: [^\n]*'tcp'" --tip hand)
+  ftk_urdf_error(tip_above_base "${_iiwa}"
+    "[^\n]*/kuka_iiwa7\\.urdf: error: the tip link 'world' is above the base link 'tcp'"
+    --base tcp --tip world)
+  # Usage errors: exit code 2.
+  ftk_cli_test(analyze.urdf_and_dh RC 2 ARGS --urdf "${_iiwa}" --dh "${_baselines}/pa10.csv"
+    STDOUT "^$" STDERR "^ftk_analyze: --dh excludes --urdf")
+  ftk_cli_test(analyze.base_needs_urdf RC 2 ARGS --dh "${_baselines}/pa10.csv" --base world
+    STDOUT "^$" STDERR "^ftk_analyze: --base requires --urdf")
+  ftk_cli_test(analyze.to_dh_excludes_measure RC 2 ARGS --urdf "${_iiwa}" --to-dh --trace t.csv
+    STDOUT "^$" STDERR "^ftk_analyze: --to-dh excludes --trace")
+  ftk_cli_test(analyze.urdf_q_count RC 2 ARGS --urdf "${_iiwa}" --q 0,0,0
+    STDERR "^ftk_analyze: --q has 3 angles, but [^ ]*kuka_iiwa7\\.urdf has 7 joints\n")
+
+  # ftk_design: the same errors through --urdf; --out-dir writes a URDF that parses again.
+  ftk_cli_test(design.urdf_error_branch EXE "${_design}" RC 3 ARGS --urdf "${_urdf_data}/branch.urdf"
+    STDOUT "^$" STDERR "^ftk_design: [^\n]*/branch\\.urdf: error: the tip link is ambiguous")
+  ftk_cli_test(design.urdf_error_missing EXE "${_design}" RC 3 ARGS --urdf no/such/arm.urdf
+    STDOUT "^$" STDERR "^ftk_design: no/such/arm\\.urdf: error: no such file")
+  set(_design_urdf "${_cli_work}/design.urdf_out_dir/out/design_1.urdf")
+  ftk_cli_test(design.urdf_out_dir EXE "${_design}" SETUP design_urdf
+    ARGS --urdf "${_iiwa}" --max-evaluations 3 --quiet --out-dir out
+    VALUES design=1 status=budget FILE out/design_1.urdf FILE_MATCHES "<robot name=\"design_1\">")
+  ftk_cli_test(analyze.urdf_design_parses FIXTURE design_urdf
+    ARGS --urdf "${_design_urdf}" --kinematics-only HEADER "${_pose_header}" VALUES dof=7)
+  find_program(FTK_CHECK_URDF check_urdf)
+  if(FTK_CHECK_URDF)
+    ftk_cli_test(design.urdf_check_urdf EXE "${FTK_CHECK_URDF}" FIXTURE design_urdf
+      ARGS "${_design_urdf}" STDOUT "robot name is: design_1\n-+ Successfully Parsed XML")
+  endif()
+
+  if(FTK_INSTALL)
+    # data/robots is installed beside the baselines: the file itself, and the relative lookup
+    # from an installed tool (a probe that exists only in the install, as for the baselines).
+    set(_installed_robots "${FTK_TEST_PREFIX}/${CMAKE_INSTALL_DATADIR}/ftk/robots")
+    ftk_cli_test(analyze.installed_iiwa EXE "${_installed_exe}" FIXTURE ftk_installed
+      ARGS --urdf "${_installed_robots}/kuka_iiwa7.urdf" --q ${_iiwa_q} --kinematics-only
+      VALUES ${_iiwa_values})
+    ftk_cli_test(analyze.robot_lookup_installed EXE "${_installed_exe}" FIXTURE ftk_installed
+      ARGS --urdf robots/installed_probe.urdf --q ${_iiwa_q} --kinematics-only
+      COPY "${_iiwa}=${_installed_robots}/installed_probe.urdf"
+      REMOVE "${_installed_robots}/installed_probe.urdf" VALUES ${_iiwa_values})
+  endif()
+else()
+  ftk_cli_test(analyze.urdf_not_built RC 2 ARGS --urdf robot.urdf STDOUT "^$"
+    STDERR "^ftk_analyze: --urdf: this ftk_analyze was built without URDF support")
+  ftk_cli_test(design.urdf_not_built EXE "${_design}" RC 2 ARGS --urdf robot.urdf STDOUT "^$"
+    STDERR "^ftk_design: --urdf: this ftk_design was built without URDF support")
 endif()

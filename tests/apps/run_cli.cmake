@@ -9,6 +9,7 @@
 #   EXPECT_FILE_MATCHES  a regex its content must match
 #   COMPARE_ARGS    "|"-separated arguments of a second run whose stdout must equal the first's,
 #                   once the columns named in IGNORE_COLUMNS ("|"-separated) are dropped
+#   SAVE_STDOUT     a file (relative to WORKDIR) that receives stdout, for tests that read it
 #   COPY            "src=dst" file copied before the run (e.g. a probe into an install tree)
 #   REMOVE          file removed after the run
 cmake_minimum_required(VERSION 3.25)
@@ -37,6 +38,9 @@ execute_process(COMMAND "${EXE}" ${_args}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(DEFINED REMOVE)
   file(REMOVE "${REMOVE}")
+endif()
+if(DEFINED SAVE_STDOUT)
+  file(WRITE "${WORKDIR}/${SAVE_STDOUT}" "${out}")
 endif()
 string(REPLACE ";" "|" _shown "${_args}")
 set(_ctx "command: ${EXE} ${_shown}\n(in ${WORKDIR})\nexit code: ${rc}\nstdout:\n${out}\nstderr:\n${err}")
