@@ -29,7 +29,7 @@ namespace ftk::app {
 enum ExitCode : int {
   kExitOk = 0,
   kExitInternal = 1,  ///< a bug or an unexpected failure
-  kExitUsage = 2,     ///< bad command line: unknown option, missing --dh, bad --q or --task
+  kExitUsage = 2,     ///< bad command line: unknown option, no --dh/--urdf, bad --q or --task
   kExitInput = 3,     ///< the input file is missing, unreadable, malformed or not a valid robot
   kExitOutput = 4,    ///< an output could not be written
 };
@@ -38,8 +38,8 @@ inline constexpr const char* kExitCodeHelp =
     "Exit codes:\n"
     "  0  success\n"
     "  1  internal error\n"
-    "  2  usage error (bad option, missing --dh, bad --q or --task)\n"
-    "  3  input error (DH file missing, unreadable, malformed or not a valid robot)\n"
+    "  2  usage error (bad option, no --dh or --urdf, bad --q or --task)\n"
+    "  3  input error (robot file missing, unreadable, malformed or not a valid robot)\n"
     "  4  output error (could not write the results)\n";
 
 /// A command-line mistake the parser cannot see (e.g. --q with the wrong number of angles).
@@ -79,18 +79,19 @@ inline std::vector<std::filesystem::path> data_dirs(const char* argv0) {
 }
 
 /// The file a user means by `path`: the path itself if it exists; otherwise, for a relative
-/// path, the first of <data dir>/<path> and <data dir>/baselines/<path> that exists, so that
-/// `--dh baselines/4dof.csv` and `--dh 4dof.csv` find the shipped baselines from anywhere.
+/// path, the first of <data dir>/<path>, <data dir>/baselines/<path> and <data dir>/robots/<path>
+/// that exists, so that `--dh baselines/4dof.csv`, `--dh 4dof.csv` and `--urdf
+/// robots/kuka_iiwa7.urdf` find the shipped files from anywhere.
 /// Throws ParseError "no such file" naming every place it looked.
 inline std::string resolve_data_file(const std::string& path, const char* argv0) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(path, ec) || path.empty()) return path;
   const fs::path p(path);
-  if (p.is_absolute()) return path;  // read_dh_csv reports it
+  if (p.is_absolute()) return path;  // the reader reports it
   std::string tried;
   for (const fs::path& dir : data_dirs(argv0)) {
-    for (const fs::path& candidate : {dir / p, dir / "baselines" / p}) {
+    for (const fs::path& candidate : {dir / p, dir / "baselines" / p, dir / "robots" / p}) {
       if (fs::is_regular_file(candidate, ec)) return candidate.string();
       tried += (tried.empty() ? "" : ", ") + candidate.string();
     }
