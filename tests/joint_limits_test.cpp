@@ -102,7 +102,9 @@ Vec<3> planar_solution(double t1) {
   return Vec<3>(t1, t2, t3);
 }
 
-// Joint 2's range on the piece, by dense sampling of the closed form (an arc of < 2π).
+// Joint 2's range on the piece, by dense sampling of the closed form. On this elbow the wrist
+// sits at the base (unit distance from both the elbow and the target), so link 2 folds back onto
+// link 1: θ2 = 180° throughout and the range is 0, which the test below checks too.
 double planar_range2() {
   double lo = ftk::kInf, hi = -ftk::kInf;
   const double ref = planar_solution(deg_to_rad(100))[1];
@@ -128,6 +130,7 @@ TEST(JointLimits, TracerCutsThePlanarManifoldAtTheLimits) {
       ftk::measure_manifolds<ftk::Task::planar, 3>(model, planar_target(), start, options);
   EXPECT_NEAR(m.range(0), deg_to_rad(40), 1e-6);
   EXPECT_NEAR(m.range(2), deg_to_rad(40), 1e-6);
+  EXPECT_NEAR(planar_range2(), 0, 1e-12);
   EXPECT_NEAR(m.range(1), planar_range2(), 1e-4);
   EXPECT_TRUE(m.sets[0].contains(deg_to_rad(81)));
   EXPECT_FALSE(m.sets[0].contains(deg_to_rad(79)));

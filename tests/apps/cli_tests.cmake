@@ -199,6 +199,19 @@ ftk_cli_test(analyze.not_redundant ARGS --dh "${_baselines}/4dof.csv" --task pos
 ftk_cli_test(analyze.kinematics_only ARGS --dh "${_baselines}/pa10.csv" --kinematics-only
   STDOUT "^${_pose_header}\n[^\n]*\n$")
 
+# --limits: the planar arm of tests/data/limits_planar.csv, whose limited piece is known in closed
+# form (ranges 40°, 0, 40°; optimum 90° + 360° + 100°); without --limits the same table measures
+# the whole circle of joint 1 and the optimum is 3·2π.
+set(_limits_planar "${PROJECT_SOURCE_DIR}/tests/data/limits_planar.csv")
+ftk_cli_test(analyze.limits_planar ARGS --dh "${_limits_planar}" --limits --verify-locked
+  VALUES limits=on "optimal_size~9.5993108:9.5993109" "size~1.39616:1.39636"
+         "range_1~0.69805:0.69815" "range_2~0:1e-6" "range_3~0.69805:0.69815"
+         "size_locked~1.3952:1.3972" "x~0.999999999999:1.000000000001")
+ftk_cli_test(analyze.limits_off_planar ARGS --dh "${_limits_planar}"
+  VALUES limits=off "optimal_size~18.849555:18.849556" "range_1~${_2pi}")
+ftk_cli_test(analyze.limits_none_in_file ARGS --dh "${_baselines}/4dof.csv" --limits
+  VALUES limits=on "optimal_size~25.1327:25.1328" "size~14.62:14.72" STDERR "gives no joint limits")
+
 # ---- ftk_design ---------------------------------------------------------------------------------
 set(_design "$<TARGET_FILE:ftk_design>")
 ftk_cli_test(design.help EXE "${_design}" ARGS --help STDOUT "--dh FILE.*--restarts.*--backend")
