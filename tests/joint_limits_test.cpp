@@ -208,4 +208,38 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheFourJointBaseline) {
   EXPECT_LT(r.size, u.size - 0.5);  // the limits do cut something
 }
 
+// The KUKA iiwa 7 (data/robots/kuka_iiwa7.urdf as `ftk_analyze --to-dh` converts it, with its
+// URDF limits) at a generic configuration: the tracer and the locked sweep agree joint by joint.
+TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
+  const double rows[7][5] = {{-90, 0, 0.34, -170, 170}, {90, 0, 0, -120, 120},
+                             {90, 0, 0.4, -170, 170},   {-90, 0, 0, -120, 120},
+                             {-90, 0, 0.4, -170, 170},  {90, 0, 0, -120, 120},
+                             {0, 0, 0.2294, -175, 175}};
+  ftk::DhTable t;
+  t.rows.resize(7);
+  const double q_deg[7] = {10, 30, 20, -60, 15, 40, 5};
+  for (int i = 0; i < 7; ++i) {
+    t.rows[i].alpha = deg_to_rad(rows[i][0]);
+    t.rows[i].a = rows[i][1];
+    t.rows[i].d = rows[i][2];
+    t.rows[i].lower = deg_to_rad(rows[i][3]);
+    t.rows[i].upper = deg_to_rad(rows[i][4]);
+    t.rows[i].theta = deg_to_rad(q_deg[i]);
+  }
+  const ftk::Model<7> model(t);
+  ftk::SizeOptions options;
+  options.limits = true;
+  options.verify_locked = true;
+  const ftk::SizeReport r =
+      ftk::measure_size<ftk::Task::pose, 7>(model, Vec<7>(t.configuration()), options);
+  ASSERT_TRUE(r.size_locked.has_value());
+  EXPECT_NEAR(r.optimal_size, deg_to_rad(2 * (3 * 170 + 3 * 120 + 175)), 1e-12);
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << "joint " << i + 1;
+    EXPECT_LE(r.ranges[i], model.upper()[i] - model.lower()[i] + 1e-12);
+  }
+  // The elbow of an S-R-S arm is fixed on a self-motion manifold (shoulder–wrist distance).
+  EXPECT_LT(r.ranges[3], 1e-6);
+}
+
 }  // namespace

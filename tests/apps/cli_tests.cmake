@@ -276,6 +276,12 @@ if(FTK_HAVE_URDF)
   ftk_cli_test(analyze.urdf_measure_same_as_dh FIXTURE iiwa_csv
     ARGS --urdf "${_iiwa}" --q ${_iiwa_q} VALUES "size>0" "manifolds>0"
     SAME_AS --dh "${_iiwa_csv}" --q ${_iiwa_q})
+  # --limits takes the URDF's limits: the optimum is their widths, 2·(3·170 + 3·120 + 175)° =
+  # 2090°, and each range stays within its joint's width (joint 4, the elbow of this S-R-S arm,
+  # is fixed on a self-motion manifold).
+  ftk_cli_test(analyze.urdf_limits ARGS --urdf "${_iiwa}" --q ${_iiwa_q} --limits
+    VALUES limits=on "optimal_size~36.4773813:36.4773814" "range_1<5.9342" "range_2<4.1888"
+           "range_4~0:1e-6" "range_7<6.1087" "size>0")
   # ...and ftk_design takes it as it takes the URDF.
   ftk_cli_test(design.urdf_to_dh_baseline EXE "${_design}" FIXTURE iiwa_csv
     ARGS --dh "${_iiwa_csv}" --max-evaluations 3 --quiet
