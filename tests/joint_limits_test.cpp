@@ -183,6 +183,24 @@ TEST(JointLimits, SizeReportsTheLimitsOptimum) {
   EXPECT_NEAR(outside.size, r.size, 1e-4);
 }
 
+// The size with limits at the table's configuration, cross-checked by the locked sweep: the
+// tracer and the sweep agree joint by joint, and no range exceeds its joint's limit width.
+template <ftk::Task T, int N>
+ftk::SizeReport expect_limited_agreement(const ftk::DhTable& t) {
+  const ftk::Model<N> model(t);
+  ftk::SizeOptions options;
+  options.limits = true;
+  options.verify_locked = true;
+  const ftk::SizeReport r = ftk::measure_size<T, N>(model, Vec<N>(t.configuration()), options);
+  EXPECT_TRUE(r.size_locked.has_value());
+  if (!r.size_locked) return r;
+  for (int i = 0; i < model.dof(); ++i) {
+    EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << "joint " << i + 1;
+    EXPECT_LE(r.ranges[i], model.upper()[i] - model.lower()[i] + 1e-12) << "joint " << i + 1;
+  }
+  return r;
+}
+
 TEST(JointLimits, TracerAndLockedSweepAgreeOnTheFourJointBaseline) {
   // ±100° around the table configuration on every joint: the limits cut the manifolds.
   ftk::DhTable t = ftk_test::baseline("4dof.csv");
@@ -190,18 +208,9 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheFourJointBaseline) {
     row.lower = row.theta - deg_to_rad(100);
     row.upper = row.theta + deg_to_rad(100);
   }
-  const ftk::Model<4> model(t);
-  ftk::SizeOptions options;
-  options.limits = true;
-  options.verify_locked = true;
-  const ftk::SizeReport r =
-      ftk::measure_size<ftk::Task::position, 4>(model, Vec<4>(t.configuration()), options);
-  ASSERT_TRUE(r.size_locked.has_value());
+  const ftk::SizeReport r = expect_limited_agreement<ftk::Task::position, 4>(t);
   EXPECT_NEAR(r.optimal_size, 4 * deg_to_rad(200), 1e-12);
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << "joint " << i + 1;
-    EXPECT_LE(r.ranges[i], deg_to_rad(200) + 1e-12);
-  }
+  const ftk::Model<4> model(t);
   ftk::SizeOptions free;
   const ftk::SizeReport u =
       ftk::measure_size<ftk::Task::position, 4>(model, Vec<4>(t.configuration()), free);
@@ -226,18 +235,8 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
     t.rows[i].upper = deg_to_rad(rows[i][4]);
     t.rows[i].theta = deg_to_rad(q_deg[i]);
   }
-  const ftk::Model<7> model(t);
-  ftk::SizeOptions options;
-  options.limits = true;
-  options.verify_locked = true;
-  const ftk::SizeReport r =
-      ftk::measure_size<ftk::Task::pose, 7>(model, Vec<7>(t.configuration()), options);
-  ASSERT_TRUE(r.size_locked.has_value());
+  const ftk::SizeReport r = expect_limited_agreement<ftk::Task::pose, 7>(t);
   EXPECT_NEAR(r.optimal_size, deg_to_rad(2 * (3 * 170 + 3 * 120 + 175)), 1e-12);
-  for (int i = 0; i < 7; ++i) {
-    EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << "joint " << i + 1;
-    EXPECT_LE(r.ranges[i], model.upper()[i] - model.lower()[i] + 1e-12);
-  }
   // The elbow of an S-R-S arm is fixed on a self-motion manifold (shoulder–wrist distance).
   EXPECT_LT(r.ranges[3], 1e-6);
 }
