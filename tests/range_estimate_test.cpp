@@ -5,13 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics.hpp"
+#include "ftk/ik.hpp"
 #include "ftk/locked_joint.hpp"
+#include "ftk/random.hpp"
+#include "ftk/size_measure.hpp"
 
 namespace ftk {
 namespace {
@@ -68,6 +72,66 @@ TEST(RangeEstimate, LowerBoundOnTheEightJointArm) {
   RangeEstimateOptions all;
   all.all_joints = true;
   expect_lower_bound<Task::pose, 8>("8dof.csv", all);
+}
+
+// Where eq. 7 sees more than the locked-joint sweep (tests/data/8dof_fold.csv, a design of the
+// 8-joint arm): joint 5's sweep stops at a fold of θ5 on the manifold near 154°, where a 1° step
+// of θ5 takes a long walk, but the arm still reaches x_d with θ5 = 163° -- random multi-start
+// IK with joint 5 locked there finds it, independently of both measures -- and eq. 7's walks get
+// there. The reported size for redundancy ≥ 2 is the union of both measures' arcs.
+TEST(RangeEstimate, SizeIsTheUnionWhereTheLockedSweepMissesAFold) {
+  const DhTable table = io::read_dh_csv(FTK_TEST_DATA_DIR "/8dof_fold.csv");
+  const Model<8> model(table);
+  const Vec<8> q0 = table.configuration();
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
+  const double phi = 2.85;  // θ5 [rad]
+  IkOptions ik_options;
+  ik_options.max_iterations = 500;
+  IkSolver<Task::pose, 8> ik(model, ik_options);
+  Eigen::Matrix<bool, 8, 1> locked = Eigen::Matrix<bool, 8, 1>::Constant(false);
+  locked[4] = true;
+  Random rng(11);
+  bool reachable = false;
+  for (int s = 0; s < 2000 && !reachable; ++s) {
+    Vec<8> q = rng.configuration<8>(8);
+    q[4] = phi;
+    reachable = ik.solve(x_d, q, locked).converged() && std::abs(angle_diff(q[4], phi)) < 1e-12 &&
+                task_distance<Task::pose>(x_d, tool_pose(model, q)) < 1e-9;
+  }
+  ASSERT_TRUE(reachable) << "no configuration with θ5 = " << phi << " reaches x_d";
+
+  const RangeEstimate e = estimate_ranges<Task::pose, 8>(model, x_d, q0);
+  const auto l = locked_joint_measure<Task::pose, 8>(model, x_d, {q0});
+  EXPECT_TRUE(e.sets[4].contains(phi) || l.sets[4].contains(phi));
+  const SizeReport report = measure_size<Task::pose, 8>(model, q0);
+  ASSERT_TRUE(report.size_locked && report.size_eq7);
+  EXPECT_NEAR(*report.size_locked, l.size, 1e-12);
+  EXPECT_NEAR(*report.size_eq7, e.size, 1e-12);
+  for (int i = 0; i < 8; ++i) {
+    AngleSet both = l.sets[i];
+    both.merge(e.sets[i]);
+    EXPECT_NEAR(report.ranges[i], both.measure(), 1e-12) << "joint " << i + 1;
+    EXPECT_GE(report.ranges[i], std::max(l.ranges[i], e.ranges[i]) - 1e-12);
+  }
+  EXPECT_GT(report.size, *report.size_locked + 0.5);  // joint 5's fold alone is worth 0.5 rad
+}
+
+// The step budget over all runs bounds the cost of one estimate (some designs met by the
+// designer made the runs crawl for seconds); what a cut estimate reports is still a subset.
+TEST(RangeEstimate, TotalStepBudgetIsHonoured) {
+  const DhTable table = baseline("8dof.csv");
+  const Model<8> model(table);
+  const Vec<8> q0 = table.configuration();
+  const Eigen::Isometry3d x_d = tool_pose(model, q0);
+  const RangeEstimate full = estimate_ranges<Task::pose, 8>(model, x_d, q0);
+  ASSERT_GT(full.steps, 1000);
+  RangeEstimateOptions o;
+  o.max_total_steps = 1000;
+  const RangeEstimate cut = estimate_ranges<Task::pose, 8>(model, x_d, q0, o);
+  expect_clean(cut, 8);
+  EXPECT_LE(cut.steps, 1000);
+  EXPECT_LT(cut.size, full.size);
+  for (int i = 0; i < 8; ++i) EXPECT_LE(cut.ranges[i], full.ranges[i] + 1e-12) << "joint " << i + 1;
 }
 
 TEST(RangeEstimate, FourJointArmRedundancyOneFollowsTheWholeLoop) {

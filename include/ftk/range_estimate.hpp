@@ -42,6 +42,7 @@ struct RangeEstimateOptions {
   double gamma_max = 0.2;
   double null_tolerance = 1e-6;  ///< ‖N_J ê_i‖ below it: a local extreme of θ_i, stop
   int max_steps = 4000;          ///< accepted or rejected steps per run
+  long max_total_steps = 60000;  ///< over all runs: a budget on the estimate's cost (~1 s)
   int correction_iterations = 8;  ///< corrector (DLS) iterations per step
   double correction_tolerance = 1e-10;  ///< task_distance a corrected step must reach
   int perturbed_starts = 4;      ///< extra starts: the start perturbed and re-projected
@@ -139,7 +140,7 @@ class RangeEstimator {
     lo_ = start;
     hi_ = start;
     double gamma = std::clamp(opt_.gamma_initial, opt_.gamma_min, opt_.gamma_max);
-    for (int step = 0; step < opt_.max_steps; ++step) {
+    for (int step = 0; step < opt_.max_steps && result_.steps < opt_.max_total_steps; ++step) {
       ++result_.steps;
       compute_kinematics(model_, data_, theta);
       svd_.compute(data_);

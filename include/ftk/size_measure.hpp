@@ -1,6 +1,7 @@
 // The size of the self-motion manifolds of a location, whatever the redundancy r = n − m
 // (DESIGN.md §1, §3): r = 1 traces every manifold (the locked-joint sweep may cross-check it);
-// r ≥ 2 reports the locked-joint measure, with the eq. 7 estimate (a lower bound) beside it;
+// r ≥ 2 reports the union of the locked-joint measure and the eq. 7 estimate (each figure
+// also on its own);
 // r ≤ 0 has isolated solutions only, so every range is 0.
 #pragma once
 
@@ -8,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "ftk/angle_set.hpp"
 #include "ftk/data.hpp"
 #include "ftk/jacobian_svd.hpp"
 #include "ftk/joint_limits.hpp"
@@ -114,15 +116,16 @@ SizeReport measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   const bool locked = options.method == SizeMethod::locked ||
                       (report.redundancy >= 2 && options.method == SizeMethod::standard) ||
                       (report.redundancy == 1 && options.verify_locked);
+  LockedJointResult<N> locked_result;
   if (locked) {
-    const LockedJointResult<N> r = locked_joint_measure<T, N>(model, x_d, {q}, options.locked);
-    take_locked(r);
+    locked_result = locked_joint_measure<T, N>(model, x_d, {q}, options.locked);
+    take_locked(locked_result);
     if (!traced) {
-      report.size = r.size;
-      report.ranges = r.ranges;
-      for (const auto& per_joint : r.witnesses)
+      report.size = locked_result.size;
+      report.ranges = locked_result.ranges;
+      for (const auto& per_joint : locked_result.witnesses)
         for (const auto& w : per_joint) consider(w);
-      report.manifolds = r.seeds;
+      report.manifolds = locked_result.seeds;
     }
   }
   const bool eq7 = report.redundancy >= 2 &&
@@ -137,6 +140,18 @@ SizeReport measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
       report.ranges = e.ranges;
       consider(q);
       report.manifolds = 1;
+    } else if (locked && !traced) {
+      // Both measures consist of arcs certified by paths of configurations that reach x_d: the
+      // sweep's by continuation in the locked angle, eq. 7's by its null-space walks. Each
+      // misses what the other finds (a sweep cannot pass a fold of θ_i on the manifold, where
+      // a 1° change of θ_i takes a long walk; eq. 7 stops at local extremes), so r ≥ 2 reports
+      // their union; size_locked and size_eq7 keep the two figures.
+      for (int i = 0; i < n; ++i) {
+        AngleSet both = locked_result.sets[i];
+        both.merge(e.sets[i]);
+        const double r = both.measure();
+        report.ranges[i] = std::isfinite(r) ? r : 0.0;
+      }
     }
   }
   if (!std::isfinite(report.min_cond)) consider(q);
