@@ -16,6 +16,7 @@
 #include "design.hpp"
 #include "ftk/io/atomic_file.hpp"
 #include "ftk/io/dh_csv.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/version.hpp"
 #include "robot_input.hpp"
 
@@ -56,7 +57,7 @@ int run(int argc, char** argv) {
   double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2;
   long max_evaluations = 20000;
   int max_sweeps = 400, ik_starts = 16;
-  bool quiet = false;
+  bool quiet = false, limits = false;
   app.add_option("--task", task_text, "position, pose, orientation or planar (default: the file's '# task:', else pose)")
       ->check(CLI::IsMember({"position", "pose", "orientation", "planar"}));
   app.add_option("--seed", seed, "Seed of every random choice; restart k uses a seed derived from it and k")
@@ -74,8 +75,10 @@ int run(int argc, char** argv) {
   app.add_option("--max-length", max_length, "Upper bound on |a_i| and |d_i| [m]")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--free", free_text, "Which kinds of parameter may change: any of a,d,alpha")->capture_default_str();
   app.add_option("--fix", fix_text, "Parameters kept fixed, e.g. alpha_1,d_4");
-  app.add_option("--measure", measure_text, "Objective for redundancy >= 2: eq7 (fast lower bound) or locked")
-      ->check(CLI::IsMember({"eq7", "locked"}))->capture_default_str();
+  app.add_option("--measure", measure_text,
+                 "Objective for redundancy >= 2: eq7 (fast lower bound), locked, or union (both, as "
+                 "ftk_analyze reports the size)")
+      ->check(CLI::IsMember({"eq7", "locked", "union"}))->capture_default_str();
   app.add_option("--ik-starts", ik_starts, "Random IK starts looking for more manifolds per evaluation (redundancy 1)")
       ->check(CLI::Range(0, 100000))->capture_default_str();
   app.add_option("--backend", backend,
@@ -83,6 +86,9 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--out", out_path, "Write the CSV here (atomically) instead of standard output")->type_name("FILE");
   app.add_option("--out-dir", out_dir, "Also write each design as design_K.csv (and design_K.urdf) here")->type_name("DIR");
+  app.add_flag("--limits", limits,
+               "Apply the joint limits (min_deg,max_deg columns; a URDF's limits) in the measure: "
+               "the optimum is the sum of the limit widths (column limits: on)");
   app.add_flag("--quiet", quiet, "No progress line on standard error");
   app.footer(std::string(ftk::app::kExitCodeHelp) + "  5  interrupted (Ctrl-C): the designs found so far were written\n");
 
@@ -138,9 +144,16 @@ int run(int argc, char** argv) {
   o.max_sweeps = max_sweeps;
   o.tolerance = tolerance;
   o.beta_initial = beta;
-  o.measure.method = measure_text == "locked" ? ftk::SizeMethod::locked : ftk::SizeMethod::eq7;
+  o.measure.method = measure_text == "locked"  ? ftk::SizeMethod::locked
+                     : measure_text == "union" ? ftk::SizeMethod::standard
+                                               : ftk::SizeMethod::eq7;
   o.measure.manifolds.ik_starts = ik_starts;
   o.measure.manifolds.seed = seed;
+  o.measure.limits = limits;
+  if (limits && !table.has_limits())
+    std::cerr << "ftk_design: --limits: " << input.given()
+              << " gives no joint limits; every joint is unlimited\n";
+  const double optimal_size = ftk::JointLimits(ftk::Model<>(table), limits).optimum(table.dof());
   o.stop = &g_stop;
   request.batch.restarts = restarts;
   request.batch.threads = threads;
@@ -151,7 +164,7 @@ int run(int argc, char** argv) {
     request.batch.progress = [&](int done, double best) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "\rftk_design: %d/%d restarts done, best size %.4f of %.4f, %.1f s", done,
-                   restarts, best, table.dof() * ftk::kTwoPi, s);
+                   restarts, best, optimal_size, s);
       std::fflush(stderr);
     };
   std::signal(SIGINT, on_interrupt);
@@ -177,6 +190,7 @@ int run(int argc, char** argv) {
     ftk::app::add(row, "seconds", r.seconds);
     ftk::app::add(row, "min_cond", r.report.min_cond);
     ftk::app::add(row, "size_locked", r.report.size_locked ? *r.report.size_locked : -1.0);
+    ftk::app::add(row, "size_eq7", r.report.size_eq7 ? *r.report.size_eq7 : -1.0);
     for (int i = 0; i < table.dof(); ++i)
       ftk::app::add(row, "range_" + std::to_string(i + 1), r.report.ranges.size() > i ? r.report.ranges[i] : 0.0);
     for (int i = 0; i < table.dof(); ++i)
@@ -188,6 +202,7 @@ int run(int argc, char** argv) {
       ftk::app::add(row, "a_" + j, d.a);
       ftk::app::add(row, "d_" + j, d.d);
     }
+    ftk::app::add(row, "limits", limits ? "on" : "off");
     rows.push_back(row);
   }
   const std::string csv = ftk::app::format_csv(rows);

@@ -2,6 +2,7 @@
 // thread counts, and small end-to-end designs that must reach the optimum n·2π.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -138,6 +139,66 @@ TEST(CoordinateAscent, FourJointBaselineReachesTheOptimum) {
   const ftk::SizeReport again = ftk::measure_size<ftk::Task::position, 4>(
       model, Eigen::Vector4d(r.table.configuration()), quick_options().measure);
   EXPECT_NEAR(again.size, r.size, 1e-6);
+}
+
+// With joint limits the optimum is the sum of the limit widths, not n·2π: the 4-joint
+// baseline with joint 1 in [-150°, 150°] and joint 4 in [-120°, 160°] (widths 300° + 280° + two
+// full circles). The designer reaches that optimum, no range exceeds its joint's width, and
+// the design keeps the limits.
+TEST(CoordinateAscent, WithLimitsTheOptimumIsTheSumOfTheLimitWidths) {
+  ftk::DhTable t = baseline("4dof.csv");
+  const double deg = kPi / 180;
+  t.rows[0].lower = -150 * deg;
+  t.rows[0].upper = 150 * deg;
+  t.rows[3].lower = -120 * deg;
+  t.rows[3].upper = 160 * deg;
+  const Eigen::Vector4d width(300 * deg, kTwoPi, kTwoPi, 280 * deg);
+  ftk::design::DesignOptions o = quick_options();
+  o.measure.manifolds.ik_starts = 16;  // as ftk_design
+  o.measure.limits = true;
+  const ftk::design::DesignResult r =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  EXPECT_NEAR(r.optimal_size, width.sum(), 1e-12);
+  EXPECT_EQ(r.status, ftk::design::DesignStatus::optimal);
+  EXPECT_GE(r.size, 0.999 * width.sum());
+  EXPECT_TRUE(r.report.limits);
+  ASSERT_EQ(r.report.ranges.size(), 4);
+  for (int i = 0; i < 4; ++i) EXPECT_LE(r.report.ranges[i], width[i] + 1e-9) << "joint " << i + 1;
+  for (int i : {0, 3}) {
+    EXPECT_EQ(r.table.rows[i].lower, t.rows[i].lower);
+    EXPECT_EQ(r.table.rows[i].upper, t.rows[i].upper);
+  }
+  // Without --limits the same table is designed towards 4·2π.
+  o.measure.limits = false;
+  o.max_evaluations = 1;
+  ftk::design::CoordinateAscent<ftk::Task::position, 4> unlimited(t, DesignSpace(4), o);
+  EXPECT_NEAR(unlimited.run().optimal_size, 4 * kTwoPi, 1e-12);
+}
+
+// Redundancy 2: the search maximizes the eq. 7 estimate, but the design is reported with its
+// size as ftk_analyze measures it (SizeMethod::standard: the union of the locked-joint measure
+// and eq. 7), so re-measuring the written design gives the same size, and min_cond comes from
+// the configurations the locked sweep met, not from the exactly singular θ (σ_min = 0 there:
+// a condition number of 1e10 and more).
+TEST(CoordinateAscent, RedundancyTwoReportsTheSizeFtkAnalyzeMeasures) {
+  const ftk::DhTable t = baseline("8dof.csv");
+  ftk::design::DesignOptions o = quick_options();
+  o.max_evaluations = 3;
+  const ftk::design::DesignResult r =
+      ftk::design::CoordinateAscent<ftk::Task::pose, 8>(t, DesignSpace(8), o).run();
+  EXPECT_EQ(r.status, ftk::design::DesignStatus::budget);
+  ASSERT_TRUE(r.report.size_locked && r.report.size_eq7);
+  EXPECT_EQ(r.objective, *r.report.size_eq7);
+  EXPECT_GE(r.size, std::max(*r.report.size_locked, *r.report.size_eq7) - 1e-12);
+  ftk::SizeOptions standard = o.measure;
+  standard.method = ftk::SizeMethod::standard;
+  const ftk::Model<8> model(r.table);
+  const ftk::SizeReport again = ftk::measure_size<ftk::Task::pose, 8>(
+      model, Eigen::Matrix<double, 8, 1>(r.table.configuration()), standard);
+  EXPECT_EQ(again.size, r.size);
+  EXPECT_EQ(again.min_cond, r.report.min_cond);
+  EXPECT_TRUE(std::isfinite(r.report.min_cond));
+  EXPECT_LT(r.report.min_cond, 1e3);
 }
 
 TEST(CoordinateAscent, MaskedEntriesNeverMoveAndBoundsHold) {

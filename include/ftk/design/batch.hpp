@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "ftk/design/coordinate_ascent.hpp"
+#include "ftk/design/best_design.hpp"
 #include "ftk/design/design_space.hpp"
 #include "ftk/random.hpp"
 

@@ -3,88 +3,22 @@
 // parameters p = [a; d; α] one at a time with multiplicative steps β·p_i (additive where
 // p_i = 0), re-driving to a singularity from where the arm stood after every change. A step
 // that grows the size is kept and repeated; one that does not is undone. A sweep without any
-// gain halves β and restarts from a new random configuration. The run stops at n·2π (within a
-// tolerance) or at a sweep, evaluation or time budget, or when asked to.
+// gain halves β and measures the best design so far again from new random configurations.
+// The run stops at the optimum (within a tolerance; see best_design.hpp) or at a sweep,
+// evaluation or time budget, or when asked to.
 #pragma once
 
 #include <Eigen/Core>
-#include <atomic>
 #include <chrono>
-#include <cstdint>
-#include <string>
 
+#include "ftk/design/best_design.hpp"
 #include "ftk/design/design_space.hpp"
 #include "ftk/design/objective.hpp"
 #include "ftk/dh_table.hpp"
-#include "ftk/model.hpp"
 #include "ftk/random.hpp"
-#include "ftk/singularity.hpp"
-#include "ftk/size_measure.hpp"
 #include "ftk/task.hpp"
 
 namespace ftk::design {
-
-enum class DesignStatus { optimal, budget, no_improvement, interrupted, failed };
-
-inline const char* to_string(DesignStatus s) {
-  switch (s) {
-    case DesignStatus::optimal: return "optimal";
-    case DesignStatus::budget: return "budget";
-    case DesignStatus::no_improvement: return "no-improvement";
-    case DesignStatus::interrupted: return "interrupted";
-    case DesignStatus::failed: return "failed";
-  }
-  return "?";
-}
-
-struct DesignOptions {
-  SizeOptions measure;           ///< the objective (method eq7 or locked for r ≥ 2)
-  SingularityOptions singular;   ///< driving to a singularity
-  double beta_initial = 0.2;     ///< first step size β (relative)
-  double beta_min = 1e-3;        ///< β is reset to beta_initial after it shrinks below this
-  double beta_shrink = 0.5;      ///< β ← β·shrink after a sweep without gain
-  double tolerance = 1e-3;       ///< optimal when size ≥ (1 − tolerance)·n·2π
-  double min_gain = 1e-6;        ///< smaller gains count as none [rad]
-  int max_sweeps = 400;
-  long max_evaluations = 20000;
-  double time_limit = 0;         ///< seconds; 0 = none (only this makes a run timing-dependent)
-  int max_failed_sweeps = 16;    ///< consecutive sweeps without gain before giving up
-  int max_steps_per_entry = 50;  ///< repeated steps of one entry within a sweep
-  std::uint64_t seed = 1;
-  bool confirm_locked = true;    ///< confirm an optimal design with the locked-joint measure
-  const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (e.g. from SIGINT)
-};
-
-struct DesignResult {
-  DesignStatus status = DesignStatus::failed;
-  DhTable table;  ///< the best design; its theta column is the singular configuration measured
-  SizeReport report;
-  double size = 0;
-  double optimal_size = 0;
-  long evaluations = 0;
-  int sweeps = 0;
-  double seconds = 0;
-  bool confirmed = false;  ///< the locked-joint measure agreed with an optimal size
-  double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
-};
-
-/// Confirms an optimal design by the locked-joint measure (DESIGN.md §3) before it is reported:
-/// re-measures best.table at its singular configuration (its θ column) with SizeMethod::locked
-/// and stores the result in best.report. A design the locked measure does not find within
-/// 0.05 rad of the goal is demoted to no_improvement. Every backend calls this.
-template <Task T, int N>
-void confirm_locked(DesignResult& best, const DesignOptions& options) {
-  const Model<N> model(best.table);
-  const Eigen::Matrix<double, N, 1> q = best.table.configuration();
-  SizeOptions o = options.measure;
-  o.method = SizeMethod::locked;
-  const SizeReport locked = measure_size<T, N>(model, q, o);
-  best.report.size_locked = locked.size;
-  best.report.ranges_locked = locked.ranges;
-  const double goal = (1 - options.tolerance) * best.optimal_size;
-  best.confirmed = locked.size >= goal - 0.05;
-  if (!best.confirmed) best.status = DesignStatus::no_improvement;
-}
 
 template <Task T, int N>
 class CoordinateAscent {
@@ -103,25 +37,25 @@ class CoordinateAscent {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     Random rng(Random::derive(options_.seed, 0xA1));
-    DesignResult best;
-    best.optimal_size = baseline_.dof() * kTwoPi;
-    const double goal = (1 - options_.tolerance) * best.optimal_size;
+    BestDesign<T, N> best(objective_, options_);
+    int sweeps = 0;
+    const auto finish = [&](DesignStatus status) {
+      return best.finish(status, evaluations_, sweeps, elapsed());
+    };
 
     Eigen::VectorXd p = space_.to_vector(baseline_);
     space_.clamp(p);
-    JointVector q = baseline_.configuration();
     Current cur;
-    if (!evaluate(p, q, cur)) {
+    if (!evaluate(p, baseline_.configuration(), cur)) {
       // The baseline's own configuration may be hopeless (NaN, no singularity nearby).
-      for (int k = 0; k < 8 && !cur.ok; ++k) evaluate(p, rng.configuration<N>(baseline_.dof()), cur);
+      for (int k = 0; k < 8 && !cur.ok; ++k) evaluate(p, objective_.random_start(rng), cur);
     }
-    best.evaluations = evaluations_;
     if (!cur.ok) {
-      best.table = space_.apply(baseline_, p);
-      best.seconds = elapsed();
-      return best;
+      best.set_unmeasured(space_.apply(baseline_, p));
+      return finish(DesignStatus::failed);
     }
-    keep_if_better(cur, best);
+    best.offer(cur);
+    Eigen::VectorXd best_p = cur.p;
 
     double beta = options_.beta_initial;
     int failed = 0;
@@ -138,10 +72,9 @@ class CoordinateAscent {
       }
       return false;
     };
-    bool stop = best.size >= goal;
-    if (stop) status = DesignStatus::optimal;
+    bool stop = best.optimal();
     for (int sweep = 0; !stop && sweep < options_.max_sweeps; ++sweep) {
-      best.sweeps = sweep + 1;
+      sweeps = sweep + 1;
       bool gained = false;
       for (int i = 0; i < space_.size() && !stop; ++i) {
         if (!space_.is_free(i)) continue;
@@ -159,12 +92,8 @@ class CoordinateAscent {
             p = trial;
             cur = next;
             moved = gained = true;
-            keep_if_better(cur, best);
-            if (best.size >= goal) {
-              stop = true;
-              status = DesignStatus::optimal;
-              break;
-            }
+            if (best.offer(cur)) best_p = cur.p;
+            if ((stop = best.optimal())) break;
           }
           if (moved || stop) break;  // a direction that paid off is not undone by the other
         }
@@ -181,25 +110,28 @@ class CoordinateAscent {
       }
       beta *= options_.beta_shrink;
       if (beta < options_.beta_min) beta = options_.beta_initial;
-      for (int k = 0; k < 8; ++k) {
+      // The size depends on the singular location the arm is driven to: the best design so far
+      // is measured again from new random start configurations, and the ascent goes on from
+      // the best of them. (Going on from the current design at whatever location a random start
+      // reaches, often a much smaller one, would lead the ascent away from its best design.)
+      Current restart;
+      for (int k = 0, found = 0; k < 4 * options_.restart_starts && found < options_.restart_starts;
+           ++k) {
         if ((stop = out_of_budget())) break;
         Current fresh;
-        if (evaluate(p, rng.configuration<N>(baseline_.dof()), fresh)) {
-          cur = fresh;
-          keep_if_better(cur, best);
-          break;
-        }
+        if (!evaluate(best_p, objective_.random_start(rng), fresh)) continue;
+        ++found;
+        if (best.offer(fresh)) best_p = fresh.p;
+        if (!restart.ok || fresh.size > restart.size) restart = fresh;
+        if (best.optimal()) break;
       }
-      if (best.size >= goal) {
-        status = DesignStatus::optimal;
-        break;
+      if (restart.ok) {
+        p = restart.p;
+        cur = restart;
       }
+      if ((stop = stop || best.optimal())) break;
     }
-    best.status = status;
-    if (status == DesignStatus::optimal && options_.confirm_locked) confirm(best);
-    best.evaluations = evaluations_;
-    best.seconds = elapsed();
-    return best;
+    return finish(status);
   }
 
  private:
@@ -209,16 +141,6 @@ class CoordinateAscent {
     ++evaluations_;
     return objective_.evaluate(p, q_start, out);
   }
-
-  void keep_if_better(const Current& c, DesignResult& best) const {
-    if (!c.ok || (best.table.dof() > 0 && c.size <= best.size)) return;
-    best.size = c.size;
-    best.report = c.report;
-    best.table = space_.apply(baseline_, c.p);
-    for (int i = 0; i < c.q.size(); ++i) best.table.rows[i].theta = c.q[i];
-  }
-
-  void confirm(DesignResult& best) const { confirm_locked<T, N>(best, options_); }
 
   DhTable baseline_;
   DesignSpace space_;

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "ftk/angle_set.hpp"
-#include "ftk/design/coordinate_ascent.hpp"
+#include "ftk/design/best_design.hpp"
 #include "ftk/design/design_space.hpp"
 #include "ftk/design/objective.hpp"
 #include "ftk/dh_table.hpp"
@@ -150,28 +150,30 @@ class NloptDesigner {
     interrupted_ = false;
     free_.clear();
     Random rng(Random::derive(options_.seed, 0xB2));
-    DesignResult best;
-    best.optimal_size = baseline_.dof() * kTwoPi;
-    goal_ = (1 - options_.tolerance) * best.optimal_size;
+    BestDesign<T, N> best(objective_, options_);
+    int sweeps = 0;
+    const auto finish = [&](DesignStatus status) {
+      return best.finish(status, evaluations_, sweeps, elapsed());
+    };
 
     Eigen::VectorXd p = space_.to_vector(baseline_);
     space_.clamp(p);
     Current cur;
     if (!evaluate(p, baseline_.configuration(), cur)) {
-      for (int k = 0; k < 8 && !cur.ok; ++k) evaluate(p, rng.configuration<N>(baseline_.dof()), cur);
+      for (int k = 0; k < 8 && !cur.ok; ++k) evaluate(p, objective_.random_start(rng), cur);
     }
     if (!cur.ok) {
-      best.table = space_.apply(baseline_, p);
-      return finish(best);
+      best.set_unmeasured(space_.apply(baseline_, p));
+      return finish(DesignStatus::failed);
     }
     q_ = cur.q;
-    keep_if_better(cur, best);
+    best.offer(cur);
     best_p_ = cur.p;
 
     for (int i = 0; i < space_.size(); ++i)
       if (space_.is_free(i)) free_.push_back(i);
     DesignStatus status = DesignStatus::budget;
-    if (best.size >= goal_) status = DesignStatus::optimal;
+    if (best.optimal()) status = DesignStatus::optimal;
     if (free_.empty() && status != DesignStatus::optimal) status = DesignStatus::no_improvement;
 
     // NLopt's own random numbers (CRS2's population, ...) are thread-local in NLopt 2.7: seed
@@ -189,21 +191,22 @@ class NloptDesigner {
           options_.time_limit > 0 ? options_.time_limit - elapsed() : kInf;
       if (evals_left <= 0 || time_left <= 0) break;  // budget
 
-      ++best.sweeps;
-      const double before = best.size;
+      ++sweeps;
+      const double before = best.objective();
       const Outcome outcome = optimize(best, evals_left, time_left);
-      if (outcome == Outcome::optimal || best.size >= goal_) {
+      if (best.optimal()) {
         status = DesignStatus::optimal;
       } else if (outcome == Outcome::interrupted) {
         status = DesignStatus::interrupted;
-      } else if (outcome == Outcome::converged) {
-        // Converged short of n·2π: a global method has nothing more to offer; a local one
+      } else if (outcome != Outcome::budget) {
+        // Converged short of the optimum (or stopped at an objective value the locked-joint
+        // measure did not confirm): a global method has nothing more to offer; a local one
         // restarts from the best design with a new random start configuration.
         if (!is_local(algorithm_)) {
           status = DesignStatus::no_improvement;
           break;
         }
-        failed = best.size > before + options_.min_gain ? 0 : failed + 1;
+        failed = best.objective() > before + options_.min_gain ? 0 : failed + 1;
         if (failed >= options_.max_failed_sweeps) {
           status = DesignStatus::no_improvement;
           break;
@@ -213,19 +216,17 @@ class NloptDesigner {
               (options_.time_limit > 0 && elapsed() >= options_.time_limit))
             break;
           Current fresh;
-          if (evaluate(best_p_, rng.configuration<N>(baseline_.dof()), fresh)) {
+          if (evaluate(best_p_, objective_.random_start(rng), fresh)) {
             q_ = fresh.q;
-            keep_if_better(fresh, best);
+            best.offer(fresh);
             break;
           }
         }
-        if (best.size >= goal_) status = DesignStatus::optimal;
+        if (best.optimal()) status = DesignStatus::optimal;
       }
       // Outcome::budget: the loop's checks end it.
     }
-    best.status = status;
-    if (status == DesignStatus::optimal && options_.confirm_locked) confirm(best);
-    return finish(best);
+    return finish(status);
   }
 
  private:
@@ -234,12 +235,6 @@ class NloptDesigner {
 
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
-
-  DesignResult& finish(DesignResult& best) const {
-    best.evaluations = evaluations_;
-    best.seconds = elapsed();
-    return best;
   }
 
   bool evaluate(const Eigen::VectorXd& p, const JointVector& q_start, Current& out) {
@@ -252,7 +247,7 @@ class NloptDesigner {
   }
 
   // One NLopt run from the best design so far.
-  Outcome optimize(DesignResult& best, long evals_left, double time_left) {
+  Outcome optimize(BestDesign<T, N>& best, long evals_left, double time_left) {
     const int k = static_cast<int>(free_.size());
     nlopt::opt opt(to_nlopt(algorithm_), static_cast<unsigned>(k));
     std::vector<double> lower(k), upper(k), x(k), step(k);
@@ -265,7 +260,7 @@ class NloptDesigner {
     }
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
-    opt.set_stopval(goal_);
+    opt.set_stopval(best.goal());
     if (is_local(algorithm_)) {
       // Converged = no longer moving: then a restart (see run()).
       opt.set_initial_step(step);
@@ -280,7 +275,7 @@ class NloptDesigner {
 
     struct Context {
       NloptDesigner* self;
-      DesignResult* best;
+      BestDesign<T, N>* best;
     } context{this, &best};
     opt.set_max_objective(
         [](unsigned n, const double* xs, double* grad, void* data) -> double {
@@ -296,6 +291,7 @@ class NloptDesigner {
     try {
       r = opt.optimize(x, f);
     } catch (const nlopt::forced_stop&) {
+      if (best.optimal()) return Outcome::optimal;
       return Outcome::interrupted;
     } catch (const nlopt::roundoff_limited&) {
       if (interrupted_) return Outcome::interrupted;
@@ -314,7 +310,8 @@ class NloptDesigner {
     }
   }
 
-  double objective(unsigned n, const double* xs, DesignResult& best) {
+  double objective(unsigned n, const double* xs, BestDesign<T, N>& best) {
+    if (best.optimal()) throw nlopt::forced_stop();  // e.g. confirmed by the locked measure
     if (interrupted_ || (options_.stop && options_.stop->load())) {
       interrupted_ = true;
       throw nlopt::forced_stop();
@@ -324,20 +321,9 @@ class NloptDesigner {
     Current e;
     if (!evaluate(p, q_, e)) return kFailedSize;
     q_ = e.q;  // the next evaluation drives from where the arm stood
-    if (keep_if_better(e, best)) best_p_ = e.p;
+    if (best.offer(e)) best_p_ = e.p;
     return e.size;
   }
-
-  bool keep_if_better(const Current& c, DesignResult& best) const {
-    if (!c.ok || (best.table.dof() > 0 && c.size <= best.size)) return false;
-    best.size = c.size;
-    best.report = c.report;
-    best.table = space_.apply(baseline_, c.p);
-    for (int i = 0; i < c.q.size(); ++i) best.table.rows[i].theta = c.q[i];
-    return true;
-  }
-
-  void confirm(DesignResult& best) const { confirm_locked<T, N>(best, options_); }
 
   static constexpr double kInitialStep = 0.1;  ///< scaled units: 0.1·max_length, 18°
   static constexpr double kXtol = 1e-5;        ///< scaled units
@@ -350,7 +336,6 @@ class NloptDesigner {
   std::vector<int> free_;
   Eigen::VectorXd best_p_;
   JointVector q_;
-  double goal_ = 0;
   long evaluations_ = 0;
   bool interrupted_ = false;  ///< the objective saw options.stop raised
   std::chrono::steady_clock::time_point t0_;

@@ -10,6 +10,7 @@
 #include "ftk/design/design_space.hpp"
 #include "ftk/dh_table.hpp"
 #include "ftk/jacobian_svd.hpp"
+#include "ftk/joint_limits.hpp"
 #include "ftk/kinematics.hpp"
 #include "ftk/model.hpp"
 #include "ftk/random.hpp"
@@ -36,7 +37,20 @@ class SizeObjective {
 
   SizeObjective(const DhTable& baseline, const DesignSpace& space, const SizeOptions& measure,
                 const SingularityOptions& singular)
-      : baseline_(&baseline), space_(&space), measure_(measure), singular_(singular) {}
+      : baseline_(&baseline),
+        space_(&space),
+        measure_(measure),
+        singular_(singular),
+        limits_(Model<N>(baseline), measure.limits) {}
+
+  /// The size of an optimal design: n·2π, or the sum of the joints' limit widths when the
+  /// measure applies the limits (the design parameters a, d, α never change the limits).
+  double optimal_size() const { return limits_.optimum(baseline_->dof()); }
+
+  /// A random start configuration, inside the joint limits when the measure applies them.
+  JointVector random_start(Random& rng) const {
+    return limits_.template random_configuration<N>(rng, baseline_->dof());
+  }
 
   /// Measures design p from start configuration q_start; false if no singularity was reached.
   bool evaluate(Eigen::VectorXd p, const JointVector& q_start, Evaluation<N>& out) const {
@@ -75,6 +89,22 @@ class SizeObjective {
     return false;
   }
 
+  /// Whether the objective is a lower bound on the design's size rather than the size itself:
+  /// the eq. 7 estimate, the default for redundancy ≥ 2 (see best_design.hpp).
+  bool objective_is_bound() const {
+    return baseline_->dof() - TaskTraits<T>::m >= 2 && measure_.method == SizeMethod::eq7;
+  }
+
+  /// The size of a design at its singular configuration (its θ column) as ftk_analyze reports
+  /// it (SizeMethod::standard): for redundancy ≥ 2 the locked-joint measure, eq. 7 beside it.
+  SizeReport reported(const DhTable& design) const {
+    SizeOptions o = measure_;
+    o.method = SizeMethod::standard;
+    const JointVector q = design.configuration();
+    return measure_size<T, N>(Model<N>(design), q, o);
+  }
+
+  const SizeOptions& measure() const { return measure_; }
   const DesignSpace& space() const { return *space_; }
   const DhTable& baseline() const { return *baseline_; }
 
@@ -83,6 +113,7 @@ class SizeObjective {
   const DesignSpace* space_;
   SizeOptions measure_;
   SingularityOptions singular_;
+  JointLimits limits_;
 };
 
 }  // namespace ftk::design
