@@ -220,7 +220,22 @@ ftk_cli_test(design.help EXE "${_design}" ARGS --help STDOUT "--dh FILE.*--resta
 ftk_cli_test(design.4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
   STDOUT "^design,seed,backend,status,size,optimal_size,fraction,"
   VALUES design=1 status=optimal "fraction~0.999:1.0000001" "size_locked~25.08:25.1328"
-    "range_1~6.27:6.28318530718" "range_4~6.27:6.28318530718")
+    "range_1~6.27:6.28318530718" "range_4~6.27:6.28318530718" limits=off)
+# --limits: the 4-joint baseline with limits on joints 1 and 4 (tests/data/4dof_limits.csv) is
+# designed towards the sum of the limit widths, 300° + 2·360° + 280°, and no range exceeds its
+# joint's width; the written design keeps the limits, and ftk_analyze --limits re-measures it at
+# the optimum.
+set(_4dof_limits "${PROJECT_SOURCE_DIR}/tests/data/4dof_limits.csv")
+ftk_cli_test(design.limits EXE "${_design}" SETUP design_limits
+  ARGS --dh "${_4dof_limits}" --limits --quiet --out-dir out
+  VALUES status=optimal limits=on "optimal_size~22.6892802:22.6892803" "fraction~0.999:1.0000001"
+    "range_1<5.2359878" "range_4<4.8869220" "size_locked~22.64:22.6892803"
+  FILE out/design_1.csv FILE_MATCHES "min_deg,max_deg\n[^\n]*,-150,150\n")
+ftk_cli_test(analyze.design_limits FIXTURE design_limits
+  ARGS --dh "${_cli_work}/design.limits/out/design_1.csv" --limits
+  VALUES limits=on "optimal_size~22.6892802:22.6892803" "size~22.666:22.6892803")
+ftk_cli_test(design.limits_none_in_file EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --limits
+  --quiet --max-evaluations 2 VALUES limits=on "optimal_size~25.1327:25.1328" STDERR "gives no joint limits")
 # Same CSV whatever --threads is (timing columns aside).
 ftk_cli_test(design.threads EXE "${_design}"
   ARGS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 1 --seed 5 --quiet
