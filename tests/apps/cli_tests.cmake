@@ -236,6 +236,21 @@ ftk_cli_test(analyze.design_limits FIXTURE design_limits
   VALUES limits=on "optimal_size~22.6892802:22.6892803" "size~22.666:22.6892803")
 ftk_cli_test(design.limits_none_in_file EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --limits
   --quiet --max-evaluations 2 VALUES limits=on "optimal_size~25.1327:25.1328" STDERR "gives no joint limits")
+# From the 7- and 8-joint baselines (issue 4: --seed 1 --restarts 2 --threads 2; measured: PA-10
+# 4 s, 8-joint 52 s on 2 cores), both restarts reach the optimum, and the written designs
+# re-measure there with ftk_analyze. --time-limit only guards against a regression hanging CI.
+ftk_cli_test(design.pa10 EXE "${_design}" SETUP design_pa10
+  ARGS --dh "${_baselines}/pa10.csv" --seed 1 --restarts 2 --threads 2 --time-limit 300 --quiet
+    --out designs.csv --out-dir out
+  FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
+ftk_cli_test(analyze.design_pa10 FIXTURE design_pa10 ARGS --dh "${_cli_work}/design.pa10/out/design_2.csv"
+  VALUES "size~43.938:43.9823" "optimal_size~43.9822:43.9823")
+ftk_cli_test(design.8dof EXE "${_design}" SETUP design_8dof
+  ARGS --dh "${_baselines}/8dof.csv" --seed 1 --restarts 2 --threads 2 --time-limit 300 --quiet
+    --out designs.csv --out-dir out
+  FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
+ftk_cli_test(analyze.design_8dof FIXTURE design_8dof ARGS --dh "${_cli_work}/design.8dof/out/design_1.csv"
+  VALUES "size~50.215:50.2655" "optimal_size~50.2654:50.2655" "size_locked>0" "size_eq7>0")
 # Same CSV whatever --threads is (timing columns aside).
 ftk_cli_test(design.threads EXE "${_design}"
   ARGS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 1 --seed 5 --quiet
