@@ -52,7 +52,8 @@ void design(benchmark::State& state, const std::string& key, const char* file, R
   DesignResult r;
   for (auto _ : state) {
     r = run(t, options_for(t, next_seed(key)));
-    benchmark::DoNotOptimize(r.size);
+    const double observed = r.size;  // the const overload: benchmark 1.7.1's non-const one
+    benchmark::DoNotOptimize(observed);  // ("+m,r") let GCC clobber r.size (fraction read 1e-311)
   }
   state.counters["optimal"] = r.status == ftk::design::DesignStatus::optimal && r.confirmed ? 1 : 0;
   state.counters["evals"] = static_cast<double>(r.evaluations);
