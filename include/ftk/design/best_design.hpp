@@ -122,7 +122,10 @@ class BestDesign {
       if (objective_->objective_is_bound() && !measured_) measure();
       if (optimal_ && !objective_->objective_is_bound()) {
         result_.confirmed = !options_->confirm_locked || cross_check();
-        if (!result_.confirmed) optimal_ = false;
+        if (!result_.confirmed) {
+          optimal_ = false;  // the run stopped at the goal, but the cross-check disagrees
+          status = DesignStatus::no_improvement;
+        }
       }
       if (optimal_) status = DesignStatus::optimal;
       else if (status == DesignStatus::optimal) status = DesignStatus::no_improvement;
