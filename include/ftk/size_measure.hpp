@@ -24,7 +24,7 @@ namespace ftk {
 
 /// Which figure is "the size" (the designer's objective).
 enum class SizeMethod {
-  standard,  ///< traced for r = 1, locked-joint for r ≥ 2 (what ftk_analyze reports)
+  standard,  ///< traced for r = 1, locked-joint ∪ eq. 7 for r ≥ 2 (what ftk_analyze reports)
   eq7,       ///< the eq. 7 estimate for r ≥ 2 (fast lower bound; traced for r = 1)
   locked,    ///< the locked-joint measure for any r
 };

@@ -6,9 +6,9 @@
 // the locked-joint measure then cross-checks it. For redundancy ≥ 2 the default objective is
 // the eq. 7 estimate: fast, but a weak and noisy lower bound (one design scores 50.15 or 46.3
 // of 50.27 depending on the singular configuration it was driven to). There a design's size is
-// its locked-joint measure, as ftk_analyze reports it, and that measure decides: it is taken of
-// every new best design whose estimate comes within `locked_within` of the optimum, and of the
-// final design.
+// the one ftk_analyze reports (the union of the locked-joint measure and eq. 7's arcs), and that
+// figure decides: it is taken of every new best design whose estimate comes within
+// `locked_within` of the optimum, and of the final design.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,7 +67,7 @@ struct DesignOptions {
 struct DesignResult {
   DesignStatus status = DesignStatus::failed;
   DhTable table;  ///< the best design; its theta column is the singular configuration measured
-  SizeReport report;  ///< its size as ftk_analyze reports it (r ≥ 2: locked, eq. 7 beside it)
+  SizeReport report;  ///< its size as ftk_analyze reports it (r ≥ 2: locked ∪ eq. 7)
   double size = 0;       ///< report.size
   double objective = 0;  ///< what the backend maximized (r ≥ 2 by default: the eq. 7 estimate)
   double optimal_size = 0;
@@ -88,7 +88,6 @@ class BestDesign {
   }
 
   double goal() const { return (1 - options_->tolerance) * result_.optimal_size; }
-  bool empty() const { return !has_; }
   double objective() const { return result_.objective; }
   bool optimal() const { return optimal_; }
 
@@ -128,7 +127,6 @@ class BestDesign {
         }
       }
       if (optimal_) status = DesignStatus::optimal;
-      else if (status == DesignStatus::optimal) status = DesignStatus::no_improvement;
     } else {
       status = DesignStatus::failed;
     }
@@ -140,7 +138,7 @@ class BestDesign {
   }
 
  private:
-  /// r ≥ 2: the design's size by the locked-joint measure, which decides whether it is optimal.
+  /// r ≥ 2: the design's size as ftk_analyze reports it, which decides whether it is optimal.
   void measure() {
     result_.report = objective_->reported(result_.table);
     result_.size = result_.report.size;
@@ -164,7 +162,7 @@ class BestDesign {
   DesignResult result_;
   bool has_ = false;       ///< a design was measured
   bool optimal_ = false;
-  bool measured_ = false;  ///< r ≥ 2: result_ holds the locked measure of the best design
+  bool measured_ = false;  ///< r ≥ 2: result_ holds the reported size of the best design
 };
 
 }  // namespace ftk::design

@@ -96,7 +96,8 @@ class SizeObjective {
   }
 
   /// The size of a design at its singular configuration (its θ column) as ftk_analyze reports
-  /// it (SizeMethod::standard): for redundancy ≥ 2 the locked-joint measure, eq. 7 beside it.
+  /// it (SizeMethod::standard): for redundancy ≥ 2 the union of the locked-joint measure and
+  /// eq. 7, each figure also on its own.
   SizeReport reported(const DhTable& design) const {
     SizeOptions o = measure_;
     o.method = SizeMethod::standard;
