@@ -57,7 +57,7 @@ std::string format_trace(const ftk::TraceResult& m, int n) {
 /// The command line of ftk_analyze.
 struct Cli {
   ftk::app::CommonOptions common;
-  std::vector<std::string> q_degrees;
+  std::string q_degrees;  // split in configuration(), where an empty angle is an error
   bool kinematics_only = false, verify_locked = false, to_dh = false, find_max = false;
   double locked_step_deg = 1.0, cond_threshold = 10;
   int ik_starts = 32, find_max_starts = 2000;
@@ -65,9 +65,9 @@ struct Cli {
 
   void add_options(CLI::App& app) {
     common.add_robot(app, "Robot");
-    ftk::app::add_list(app, "--q", q_degrees,
-                       "Joint configuration in degrees, one per joint, comma-separated (default: "
-                       "the table's theta_deg column); negative first angle: --q=-90,0,...")
+    app.add_option("--q", q_degrees,
+                   "Joint configuration in degrees, one per joint, comma-separated (default: "
+                   "the table's theta_deg column); negative first angle: --q=-90,0,...")
         ->type_name("DEG,DEG,...");
     common.add_run(app, "Seed of every random choice (same input and seed: same row)",
                    ": the manifolds are cut where a joint reaches a limit, A_i lies inside joint "
@@ -108,12 +108,16 @@ struct Cli {
 
   /// The configuration to measure [rad]: --q, else the table's.
   Eigen::VectorXd configuration(const ftk::DhTable& table) const {
-    if (q_degrees.empty()) return table.configuration();
-    Eigen::VectorXd q(static_cast<Eigen::Index>(q_degrees.size()));
-    for (std::size_t i = 0; i < q_degrees.size(); ++i) {
-      const std::optional<double> x = ftk::io::parse_double(q_degrees[i]);
+    if (CLI::detail::trim_copy(q_degrees).empty()) return table.configuration();
+    // CLI11's own splitter, which keeps empty items (its list options drop them, and an angle
+    // dropped from `--q 10,,20` would shift the ones after it to the wrong joints).
+    std::vector<std::string> angles = CLI::detail::split(q_degrees, ',');
+    Eigen::VectorXd q(static_cast<Eigen::Index>(angles.size()));
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+      CLI::detail::trim(angles[i]);
+      const std::optional<double> x = ftk::io::parse_double(angles[i]);
       if (!x || !std::isfinite(*x))
-        throw ftk::app::UsageError("--q: angle " + std::to_string(i + 1) + " '" + q_degrees[i] +
+        throw ftk::app::UsageError("--q: angle " + std::to_string(i + 1) + " '" + angles[i] +
                                    "' is not a finite number of degrees");
       q[static_cast<Eigen::Index>(i)] = ftk::deg_to_rad(*x);
     }
@@ -189,10 +193,13 @@ void warn(const ftk::AnalyzeResult& r) {
     std::cerr << "ftk_analyze: the task is not redundant (n = " << r.dof
               << " <= m = " << r.dof - r.redundancy
               << "): its manifolds are isolated points, so the ranges and the size are 0\n";
-  if (r.interrupted)
+  if (r.size->interrupted)
+    std::cerr << "ftk_analyze: interrupted: the measure stopped early; the size and the ranges "
+                 "are lower bounds\n";
+  else if (r.interrupted)
     std::cerr << "ftk_analyze: interrupted: --find-max stopped early; the row is the largest "
                  "location found so far\n";
-  if (!r.size->complete)
+  if (!r.size->complete && !r.size->interrupted)
     std::cerr << "ftk_analyze: a budget cut the measure short; the size is a lower bound\n";
 }
 

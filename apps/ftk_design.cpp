@@ -176,25 +176,27 @@ std::function<void(int, double)> progress_line(int restarts, double optimal_size
   };
 }
 
-/// One design's row: how it was found, its size, ranges, singular configuration and table.
+/// One design's row: how it was found, its size, ranges, singular configuration and table. A
+/// run that measured no design (failed, or stopped during its first measure) has empty figures.
 CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cli& cli) {
   const ftk::design::DesignResult& r = design.result;
+  const auto figure = [&r](double x) { return r.measured ? std::optional(x) : std::nullopt; };
   CsvRow row;
   add(row, "design", std::to_string(k + 1));
   add(row, "seed", std::to_string(design.seed));
   add(row, "backend", cli.backend_name());
   add(row, "status", ftk::design::to_string(r.status));
-  add(row, "size", r.size);
+  add(row, "size", figure(r.size));
   add(row, "optimal_size", r.optimal_size);
-  add(row, "fraction", r.fraction());
+  add(row, "fraction", figure(r.fraction()));
   add(row, "evaluations", std::to_string(r.evaluations));
   add(row, "seconds", r.seconds);
-  add(row, "min_cond", r.report.min_cond);
+  add(row, "min_cond", figure(r.report.min_cond));
   add(row, "size_locked", r.report.size_locked);
   add(row, "size_eq7", r.report.size_eq7);
   for (int i = 0; i < n; ++i)
     add(row, "range_" + std::to_string(i + 1),
-        r.report.ranges.size() > i ? r.report.ranges[i] : 0.0);
+        r.report.ranges.size() > i ? figure(r.report.ranges[i]) : std::nullopt);
   const auto dh = [&](int i) { return r.table.dof() > i ? r.table.rows[i] : ftk::DhRow{}; };
   for (int i = 0; i < n; ++i)
     add(row, "theta_" + std::to_string(i + 1), ftk::io::format_angle_deg(dh(i).theta));

@@ -11,7 +11,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <atomic>
 #include <cstdint>
 #include <optional>
 
@@ -20,6 +19,7 @@
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk {
 
@@ -34,9 +34,9 @@ struct AnalyzeOptions {
   /// seeded random configurations to a singularity (redundant tasks only).
   int find_max = 0;
   std::uint64_t seed = 1;  ///< of find_max's random configurations
-  /// Set (e.g. from SIGINT) to end find_max's search at the next start: the best location so
-  /// far is measured.
-  const std::atomic<bool>* stop = nullptr;
+  /// Set (e.g. from SIGINT) to end the work early: find_max's search stops and the best
+  /// location so far is measured, and a measure under way stops (size->interrupted).
+  StopFlag stop = nullptr;
 };
 
 struct AnalyzeResult {
@@ -48,7 +48,7 @@ struct AnalyzeResult {
   Eigen::VectorXd sigma;           ///< σ_1 ≥ … ≥ σ_k of the task Jacobian, k = min(m, n)
   std::optional<SizeResult> size;  ///< when options.measure
   bool outside_limits = false;     ///< the limits apply and q lies outside them
-  bool interrupted = false;        ///< options.stop ended find_max's search early
+  bool interrupted = false;        ///< options.stop ended find_max's search or the measure early
 };
 
 struct FindSingularityResult {

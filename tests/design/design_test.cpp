@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "ftk/design/batch.hpp"
 #include "ftk/design/coordinate_ascent.hpp"
@@ -125,6 +124,8 @@ TEST(SizeObjective, RejectsDesignsThatAreSingularEverywhere) {
   EXPECT_FALSE(Pose7::full_generic_rank(ftk::Model<7>(flat)));
 }
 
+// The optimum n·2π = 25.13 rad (docs/theory.md §4, optimal designs), from the baseline's 14.67;
+// the locked-joint measure confirms it within its 0.05 rad.
 TEST(CoordinateAscent, FourJointBaselineReachesTheOptimum) {
   const ftk::DhTable t = baseline("4dof.csv");
   ftk::design::CoordinateAscent<ftk::Task::position, 4> designer(t, DesignSpace(4),
@@ -293,12 +294,25 @@ TEST(Budget, CountsEvaluationsAndSaysWhyARunStops) {
   EXPECT_EQ(budget.stop_reason(), ftk::design::DesignStatus::interrupted);
 }
 
+// The time limit against the budget's own clock, without sleeping: a limit that cannot end
+// within this test leaves the budget open, and a budget whose elapsed() has passed its limit is
+// exhausted (steady_clock is monotonic, so the check after the loop sees at least that much).
 TEST(Budget, TimeLimit) {
   ftk::design::DesignOptions o;
+  o.time_limit = 1e9;  // 30 years
+  const ftk::design::Budget open(o);
+  EXPECT_FALSE(open.exhausted());
+  EXPECT_GT(open.time_left(), 0);
+  EXPECT_LE(open.time_left(), 1e9);
+  EXPECT_FALSE(open.stop_reason().has_value());
+
   o.time_limit = 1e-3;
   const ftk::design::Budget budget(o);
   EXPECT_LE(budget.time_left(), 1e-3);
-  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto guard = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (budget.elapsed() < o.time_limit && std::chrono::steady_clock::now() < guard) {
+  }
+  ASSERT_GE(budget.elapsed(), o.time_limit) << "elapsed() does not advance";
   EXPECT_TRUE(budget.exhausted());
   EXPECT_LE(budget.time_left(), 0);
   EXPECT_EQ(budget.stop_reason(), ftk::design::DesignStatus::budget);
@@ -332,10 +346,28 @@ TEST(Batch, SameCsvForAnyThreadCountAndDistinctDesigns) {
       EXPECT_FALSE(ftk::design::same_design(one[a].result.table, one[b].result.table, 1e-3));
 }
 
+// A time limit shorter than any size evaluation ends the run right after the baseline is
+// measured, whatever the machine's speed (one evaluation drives the arm to a singularity and
+// traces its manifolds: far more than a nanosecond); without it the same options go on to the
+// optimum (CoordinateAscent.FourJointBaselineReachesTheOptimum).
+TEST(CoordinateAscent, ATimeLimitEndsTheRun) {
+  const ftk::DhTable t = baseline("4dof.csv");
+  ftk::design::DesignOptions o = quick_options();
+  o.time_limit = 1e-9;
+  const ftk::design::DesignResult r =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  EXPECT_EQ(r.status, ftk::design::DesignStatus::budget);
+  EXPECT_EQ(r.evaluations, 1);  // the baseline only
+  EXPECT_GT(r.size, 0);         // and it is measured and kept
+}
+
 // A stop for r ≥ 2 skips the final locked-joint measure of the best design, which can take long:
 // the run ends `interrupted` with eq. 7's figure only. (Without the stop, the test above shows,
 // the run measures the locked-joint figure too.)
-TEST(CoordinateAscent, AStopSkipsTheFinalMeasure) {
+// A stop set before the run cuts its first measure short (every measure checks the flag at
+// each step): nothing was measured, so the result is `interrupted` with no figures, and the
+// cut measure is not taken for the baseline's size.
+TEST(CoordinateAscent, AStopBeforeTheRunMeasuresNothing) {
   const ftk::DhTable t = baseline("8dof.csv");
   std::atomic<bool> stop{true};
   ftk::design::DesignOptions o = quick_options();
@@ -343,10 +375,10 @@ TEST(CoordinateAscent, AStopSkipsTheFinalMeasure) {
   const ftk::design::DesignResult r =
       ftk::design::CoordinateAscent<ftk::Task::pose, 8>(t, DesignSpace(8), o).run();
   EXPECT_EQ(r.status, ftk::design::DesignStatus::interrupted);
-  EXPECT_EQ(r.evaluations, 1);  // the baseline only
+  EXPECT_EQ(r.evaluations, 1);  // the baseline only, no random retries after a stop
+  EXPECT_FALSE(r.measured);
   EXPECT_FALSE(r.report.size_locked.has_value());
-  ASSERT_TRUE(r.report.size_eq7.has_value());
-  EXPECT_EQ(r.size, *r.report.size_eq7);
+  EXPECT_FALSE(r.report.size_eq7.has_value());
   EXPECT_FALSE(r.confirmed);
 }
 

@@ -68,7 +68,7 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
   double best = 0;
   const auto worker = [&] {
     for (int k = next++; k < restarts; k = next++) {
-      if (options.stop && options.stop->load()) break;
+      if (stop_requested(options.stop)) break;
       DesignOptions o = options;
       o.seed = restart_seed(options.seed, k);
       DhTable start = baseline;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 
 #include "ftk/design/design_space.hpp"
 #include "ftk/design/objective.hpp"
@@ -64,9 +65,9 @@ class BestDesign {
   /// After a stop (DesignOptions::stop) the final measure is skipped, so that the run ends
   /// promptly: for r ≥ 2 the size is then the objective's (eq. 7) and the locked-joint figure
   /// stays empty, for r = 1 an optimal design is not cross-checked; either way the status is
-  /// `interrupted`.
+  /// `interrupted`. A stop during the final measure ends it the same way.
   DesignResult finish(DesignStatus status, long evaluations, int sweeps, double seconds) {
-    const bool stopped = options_->stop && options_->stop->load();
+    const bool stopped = stop_requested(options_->stop);
     if (has_ && stopped &&
         (objective_->objective_is_bound() ? !measured_ : optimal_ && options_->confirm_locked)) {
       optimal_ = false;
@@ -81,10 +82,12 @@ class BestDesign {
         }
       }
       if (optimal_) status = DesignStatus::optimal;
+      if (cut_short_) status = DesignStatus::interrupted;
     } else {
-      status = DesignStatus::failed;
+      status = stopped ? DesignStatus::interrupted : DesignStatus::failed;
     }
     result_.status = status;
+    result_.measured = has_;
     result_.evaluations = evaluations;
     result_.sweeps = sweeps;
     result_.seconds = seconds;
@@ -93,8 +96,15 @@ class BestDesign {
 
  private:
   /// r ≥ 2: the design's size as ftk_analyze reports it, which decides whether it is optimal.
+  /// A stop during the measure leaves the objective's figures in place (a cut measure is a
+  /// lower bound, not the design's size).
   void measure() {
-    result_.report = objective_->reported(result_.table);
+    SizeResult reported = objective_->reported(result_.table);
+    if ((cut_short_ = reported.interrupted)) {
+      optimal_ = false;
+      return;
+    }
+    result_.report = std::move(reported);
     result_.size = result_.report.size;
     optimal_ = result_.confirmed = result_.size >= goal();
     measured_ = true;
@@ -106,6 +116,7 @@ class BestDesign {
     o.method = SizeMethod::locked;
     const Eigen::Matrix<double, N, 1> q = result_.table.configuration();
     const SizeResult locked = measure_size<T, N>(Model<N>(result_.table), q, o);
+    if ((cut_short_ = locked.interrupted)) return false;  // a lower bound checks nothing
     result_.report.size_locked = locked.size;
     result_.report.ranges_locked = locked.ranges;
     return locked.size >= goal() - 0.05;
@@ -116,7 +127,8 @@ class BestDesign {
   DesignResult result_;
   bool has_ = false;  ///< a design was measured
   bool optimal_ = false;
-  bool measured_ = false;  ///< r ≥ 2: result_ holds the reported size of the best design
+  bool measured_ = false;   ///< r ≥ 2: result_ holds the reported size of the best design
+  bool cut_short_ = false;  ///< a stop cut the reported size or the cross-check short
 };
 
 }  // namespace ftk::design

@@ -31,7 +31,7 @@ class CoordinateAscent {
       : baseline_(std::move(baseline)),
         space_(std::move(space)),
         options_(options),
-        objective_(baseline_, space_, options_.measure, options_.singular) {}
+        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop) {}
 
   DesignResult run() {
     RunContext<T, N> run(objective_, options_, kSalt);

@@ -35,11 +35,13 @@ class SizeObjective {
  public:
   using JointVector = Eigen::Matrix<double, N, 1>;
 
+  /// `stop` ends a measure early (SizeOptions::stop); a measure it cut short is not an
+  /// evaluation.
   SizeObjective(const DhTable& baseline, const DesignSpace& space, const SizeOptions& measure,
-                const SingularityOptions& singular)
+                const SingularityOptions& singular, StopFlag stop = nullptr)
       : baseline_(&baseline),
         space_(&space),
-        measure_(measure),
+        measure_(with_stop(measure, stop)),
         singular_(singular),
         limits_(Model<N>(baseline), measure.limits) {}
 
@@ -68,7 +70,7 @@ class SizeObjective {
     out.size = out.report.size;
     out.q = q;
     out.p = p;
-    out.ok = std::isfinite(out.size);
+    out.ok = std::isfinite(out.size) && !out.report.interrupted;
     return out.ok;
   }
 
@@ -111,6 +113,11 @@ class SizeObjective {
   const DhTable& baseline() const { return *baseline_; }
 
  private:
+  static SizeOptions with_stop(SizeOptions o, StopFlag stop) {
+    o.stop = stop;
+    return o;
+  }
+
   const DhTable* baseline_;
   const DesignSpace* space_;
   SizeOptions measure_;

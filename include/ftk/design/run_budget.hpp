@@ -40,7 +40,7 @@ class Budget {
   /// Seconds left; infinite without a time limit.
   double time_left() const { return time_limit_ > 0 ? time_limit_ - elapsed() : kInf; }
 
-  bool interrupted() const { return stop_ && stop_->load(); }
+  bool interrupted() const { return stop_requested(stop_); }
   /// The evaluations or the time are used up.
   bool exhausted() const {
     return evaluations_ >= max_evaluations_ || (time_limit_ > 0 && elapsed() >= time_limit_);
@@ -55,7 +55,7 @@ class Budget {
  private:
   long max_evaluations_;
   double time_limit_;
-  const std::atomic<bool>* stop_;
+  StopFlag stop_;
   std::chrono::steady_clock::time_point t0_;
   long evaluations_ = 0;
 };

@@ -1,13 +1,13 @@
 // The options, result and status of a design run, shared by every backend (docs/theory.md §3.7).
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk::design {
 
@@ -47,7 +47,7 @@ struct DesignOptions {
   int restart_starts = 4;        ///< random start configurations tried after a failed sweep
   std::uint64_t seed = 1;
   bool confirm_locked = true;  ///< r = 1: cross-check an optimal design by the locked measure
-  const std::atomic<bool>* stop = nullptr;  ///< set to interrupt (e.g. from SIGINT)
+  StopFlag stop = nullptr;     ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
 };
 
 struct DesignResult {
@@ -61,6 +61,8 @@ struct DesignResult {
   int sweeps = 0;
   double seconds = 0;
   bool confirmed = false;  ///< the locked-joint measure agreed with an optimal size
+  bool measured = false;   ///< some design was measured; false: size, report, fraction are no
+                           ///< figures (status failed, or a stop cut the first measure short)
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
 

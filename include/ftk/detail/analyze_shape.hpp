@@ -17,7 +17,7 @@ namespace ftk::detail {
 /// The largest manifold anywhere: drive seeded random configurations to singularities, measure
 /// each location and return the best (docs/theory.md §4, 4-joint row). For redundancy ≥ 2 the
 /// cheap eq. 7 estimate screens; the caller measures the winner in full. A stop (options.stop)
-/// ends the search before the next start; `interrupted` says so.
+/// ends the search (a screen it cut short does not count); `interrupted` says so.
 template <Task T, int N>
 Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
                                                       const Eigen::Matrix<double, N, 1>& q,
@@ -26,16 +26,18 @@ Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
   const int n = model.dof();
   Random rng(Random::derive(options.seed, 0xF1));
   SizeOptions screen = options.size;
+  screen.stop = options.stop;
   screen.manifolds.trace.record_samples = false;
   if (n - TaskTraits<T>::m >= 2) screen.method = SizeMethod::eq7;
   double best = -1;
   Eigen::Matrix<double, N, 1> best_q = q;
   for (int k = 0; k < options.find_max; ++k) {
-    if ((interrupted = options.stop && options.stop->load())) break;
+    if ((interrupted = stop_requested(options.stop))) break;
     Eigen::Matrix<double, N, 1> start = rng.configuration<N>(n);
     if (!drive_to_singularity<T, N>(model, start, options.singular).converged()) continue;
     for (int i = 0; i < n; ++i) start[i] = wrap_angle(start[i]);
     const SizeResult r = measure_size<T, N>(model, start, screen);
+    if (r.interrupted) continue;  // the loop ends at its next check
     if (r.size > best) {
       best = r.size;
       best_q = start;
@@ -65,7 +67,10 @@ AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
   result.sigma = svd.sigma().head(svd.rank_capacity());
   if (!options.measure) return result;
   result.outside_limits = options.size.limits && !JointLimits(model, true).inside(q);
-  result.size = measure_size<T, N>(model, q, options.size);
+  SizeOptions size = options.size;
+  size.stop = options.stop;
+  result.size = measure_size<T, N>(model, q, size);
+  result.interrupted = result.interrupted || result.size->interrupted;
   return result;
 }
 

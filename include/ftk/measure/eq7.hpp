@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "ftk/detail/enum_names.hpp"
 #include "ftk/error.hpp"
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/dh_table.hpp"
@@ -33,6 +34,7 @@
 #include "ftk/measure/arc_set.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/random.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk {
 
@@ -52,7 +54,8 @@ struct Eq7Options {
   bool all_joints = false;  ///< count every joint's sweep on every run (a tighter lower bound)
                             ///< instead of joint i on its own runs only (the source's eq. 7)
   std::uint64_t seed = 1;
-  bool limits = false;  ///< runs stop at the model's joint limits (a start outside is skipped)
+  bool limits = false;      ///< runs stop at the model's joint limits (a start outside is skipped)
+  StopFlag stop = nullptr;  ///< set to end the estimate at the next step (`interrupted`)
 };
 
 enum class RangeEstimateStatus {
@@ -62,15 +65,12 @@ enum class RangeEstimateStatus {
 };
 
 inline const char* to_string(RangeEstimateStatus s) {
-  switch (s) {
-    case RangeEstimateStatus::ok:
-      return "ok";
-    case RangeEstimateStatus::no_start:
-      return "no_start";
-    case RangeEstimateStatus::invalid_input:
-      return "invalid_input";
-  }
-  return "?";
+  static constexpr detail::EnumName<RangeEstimateStatus> kNames[] = {
+      {RangeEstimateStatus::ok, "ok"},
+      {RangeEstimateStatus::no_start, "no_start"},
+      {RangeEstimateStatus::invalid_input, "invalid_input"},
+  };
+  return detail::name_of(kNames, s);
 }
 
 struct Eq7Result {
@@ -80,6 +80,7 @@ struct Eq7Result {
   double size = 0;           ///< Σ ranges, a lower bound on size(x_d)
   long steps = 0;            ///< predictor steps tried, over all runs
   int starts = 0;            ///< starts that reached the manifold and were run
+  bool interrupted = false;  ///< Eq7Options::stop cut the estimate short (a smaller bound)
 };
 
 namespace detail {
@@ -169,6 +170,7 @@ class RangeEstimator {
     hi_ = start;
     double gamma = std::clamp(opt_.gamma_initial, opt_.gamma_min, opt_.gamma_max);
     for (int step = 0; step < opt_.max_steps && result_.steps < opt_.max_total_steps; ++step) {
+      if ((result_.interrupted = result_.interrupted || stop_requested(opt_.stop))) break;
       ++result_.steps;
       compute_kinematics(model_, data_, theta);
       svd_.compute(data_);
@@ -237,7 +239,7 @@ Eq7Result eq7_estimate(const Model<N>& model, const Eigen::Isometry3d& x_d,
     if (estimator.project(q)) estimator.run_start(q);
   }
   Random rng(Random::derive(options.seed, 7));
-  for (int s = 0; s < std::max(0, options.perturbed_starts); ++s) {
+  for (int s = 0; s < std::max(0, options.perturbed_starts) && !result.interrupted; ++s) {
     Eigen::Matrix<double, N, 1> found;
     if (estimator.perturbed_start(start, s, rng, found)) estimator.run_start(found);
   }

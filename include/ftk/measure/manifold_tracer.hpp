@@ -127,8 +127,14 @@ class ManifoldTracer {
     tracer::BranchCoverage<N> cov;
   };
 
-  bool budget_spent() const {
-    return result_.steps >= options_.max_steps || result_.branches >= options_.max_branches;
+  bool budget_spent() {
+    return interrupted() || result_.steps >= options_.max_steps ||
+           result_.branches >= options_.max_branches;
+  }
+
+  // Whether the caller asked the trace to stop (TraceOptions::stop); from then on, always.
+  bool interrupted() {
+    return result_.interrupted = result_.interrupted || stop_requested(options_.stop);
   }
 
   void keep_sample(const JointVector& q, int manifold, int branch, double s, double cond) {
@@ -163,7 +169,8 @@ class ManifoldTracer {
     double far = 0;  // the furthest the branch has been from its start
     bool closed = false;
     while (true) {
-      if (w.s > options_.max_branch_length || result_.steps >= options_.max_steps) {
+      if (w.s > options_.max_branch_length || result_.steps >= options_.max_steps ||
+          interrupted()) {
         result_.complete = false;
         break;
       }

@@ -19,6 +19,7 @@
 #include "ftk/measure/eq7.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/locked_joint.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk {
 
@@ -36,8 +37,9 @@ struct SizeOptions {
   Eq7Options eq7;              ///< eq. 7 estimate (r ≥ 2)
   bool verify_locked = false;  ///< r = 1: also run the locked-joint sweep
   bool with_eq7 = true;        ///< r ≥ 2 and method standard: also report the eq. 7 figure
-  bool limits = false;  ///< apply the model's joint limits (JointLimits): every measure keeps
-                        ///< to them and the optimum is the sum of the limit widths
+  bool limits = false;      ///< apply the model's joint limits (JointLimits): every measure keeps
+                            ///< to them and the optimum is the sum of the limit widths
+  StopFlag stop = nullptr;  ///< set to end the measure early: the result is `interrupted`
 };
 
 struct SizeResult {
@@ -51,7 +53,8 @@ struct SizeResult {
   double min_cond = kInf;
   Eigen::VectorXd min_cond_theta;
   double frac_cond_below = 0;
-  bool complete = true;
+  bool complete = true;      ///< false when a budget or a stop cut a measure short
+  bool interrupted = false;  ///< SizeOptions::stop cut it short: every figure is a lower bound
   std::optional<double> size_locked;
   Eigen::VectorXd ranges_locked;
   std::optional<double> size_eq7;
@@ -97,6 +100,7 @@ inline void take_traced(SizeResult& report) {
   report.min_cond_theta = t.min_cond_theta;
   report.frac_cond_below = t.frac_cond_below();
   report.complete = t.complete;
+  report.interrupted = t.interrupted;
 }
 
 // The locked-joint figures; as the size (`is_size`: nothing was traced) also its ranges, its
@@ -107,6 +111,7 @@ void take_locked(SizeResult& report, const LockedJointResult<N>& r, bool is_size
   report.size_locked = r.size;
   report.ranges_locked = r.ranges;
   report.complete = report.complete && r.complete();
+  report.interrupted = report.interrupted || r.status == LockedJointStatus::interrupted;
   if (!is_size) return;
   report.size = r.size;
   report.ranges = r.ranges;
@@ -138,6 +143,7 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
                         const SizeOptions& options_in = {}) {
   SizeOptions options = options_in;
   options.manifolds.trace.limits = options.locked.limits = options.eq7.limits = options.limits;
+  options.manifolds.trace.stop = options.locked.stop = options.eq7.stop = options.stop;
   constexpr int m = TaskTraits<T>::m;
   const int n = model.dof();
   SizeResult report;
@@ -173,6 +179,8 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   if (eq7) {
     const Eq7Result e = eq7_estimate<T, N>(model, x_d, q, options.eq7);
     report.size_eq7 = e.size;
+    report.interrupted = report.interrupted || e.interrupted;
+    report.complete = report.complete && !e.interrupted;
     report.ranges_eq7 = e.ranges;
     if (options.method == SizeMethod::eq7) {
       report.size = e.size;

@@ -139,7 +139,7 @@ class NloptDesigner {
         space_(std::move(space)),
         options_(options),
         algorithm_(algorithm),
-        objective_(baseline_, space_, options_.measure, options_.singular) {}
+        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop) {}
 
   NloptDesigner(DhTable baseline, DesignSpace space, DesignOptions options,
                 std::string_view algorithm)

@@ -82,9 +82,14 @@ class LockedIk {
     return previous;
   }
 
-  /// True once the budget is spent (and from then on); abort_status() says which.
+  /// True once the budget is spent or a stop was asked for (and from then on); abort_status()
+  /// says which.
   bool aborted() {
     if (abort_ != LockedJointStatus::complete) return true;
+    if (stop_requested(opt_.stop)) {
+      abort_ = LockedJointStatus::interrupted;
+      return true;
+    }
     if (solves_ >= opt_.max_solves) {
       abort_ = LockedJointStatus::budget;
       return true;

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "ftk/detail/enum_names.hpp"
 #include "ftk/math.hpp"
 #include "ftk/measure/arc_set.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk {
 
@@ -28,30 +30,28 @@ struct LockedJointOptions {
   int multistart_iterations = 100;   ///< IK iterations for a cold (multi-start) solve
   double ik_tolerance = 1e-11;       ///< IK convergence, on task_distance
   bool limits = false;               ///< only configurations inside the model's joint limits count
+  StopFlag stop = nullptr;           ///< set to end the sweep at the next IK solve
 };
 
 enum class LockedJointStatus {
   complete,       ///< every joint swept
   budget,         ///< max_solves reached: the sets are a lower bound
   time_limit,     ///< time_limit reached: the sets are a lower bound
+  interrupted,    ///< LockedJointOptions::stop was set: the sets are a lower bound
   no_solution,    ///< no seed reaches x_d (unreachable location): size 0
   invalid_input,  ///< x_d not finite: size 0
 };
 
 inline const char* to_string(LockedJointStatus s) {
-  switch (s) {
-    case LockedJointStatus::complete:
-      return "complete";
-    case LockedJointStatus::budget:
-      return "budget";
-    case LockedJointStatus::time_limit:
-      return "time_limit";
-    case LockedJointStatus::no_solution:
-      return "no_solution";
-    case LockedJointStatus::invalid_input:
-      return "invalid_input";
-  }
-  return "?";
+  static constexpr detail::EnumName<LockedJointStatus> kNames[] = {
+      {LockedJointStatus::complete, "complete"},
+      {LockedJointStatus::budget, "budget"},
+      {LockedJointStatus::time_limit, "time_limit"},
+      {LockedJointStatus::interrupted, "interrupted"},
+      {LockedJointStatus::no_solution, "no_solution"},
+      {LockedJointStatus::invalid_input, "invalid_input"},
+  };
+  return detail::name_of(kNames, s);
 }
 
 template <int N = Eigen::Dynamic>

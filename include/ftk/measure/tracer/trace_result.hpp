@@ -7,6 +7,7 @@
 
 #include "ftk/math.hpp"
 #include "ftk/measure/arc_set.hpp"
+#include "ftk/stop_flag.hpp"
 
 namespace ftk {
 
@@ -29,6 +30,7 @@ struct TraceOptions {
   double cond_threshold = 10;   ///< for the fraction of arc length below it
   bool record_samples = false;  ///< keep every sample (for --trace)
   bool limits = false;          ///< cut the manifolds where a joint reaches the model's limits
+  StopFlag stop = nullptr;      ///< set to end the trace at the next step (incomplete)
 };
 
 /// One sample of a traced manifold (kept when TraceOptions::record_samples is set).
@@ -59,7 +61,8 @@ struct TraceResult {
   double min_cond = kInf;
   Eigen::VectorXd min_cond_theta;
   long steps = 0;
-  bool complete = true;  ///< false when a budget cut a branch
+  bool complete = true;      ///< false when a budget or a stop cut a branch
+  bool interrupted = false;  ///< TraceOptions::stop ended the trace early
   std::vector<TraceSample> samples;
 
   double range(int i) const { return sets[i].measure(); }
