@@ -1,6 +1,9 @@
-# Command-line tests of the tools (run by ctest through tests/apps/run_cli.cmake). The expected
-# figures come from an independent computation (numpy: products of 4×4 DH transforms, SVD of the
-# geometric Jacobian), not from ftk.
+# Command-line tests of the tools (run by ctest through tests/apps/run_cli.cmake). Every expected
+# figure names its source: the poses and singular values of DH tables come from
+# tests/apps/dh_reference.py (products of 4×4 DH transforms and the SVD of the geometric
+# Jacobian in 50-digit arithmetic, no ftk code), those of URDF chains from
+# tests/apps/urdf_reference.py, the measures from docs/theory.md §4 or a closed form stated
+# beside the test.
 set(_run "${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake")
 set(_baselines "${PROJECT_SOURCE_DIR}/data/baselines")
 set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
@@ -44,15 +47,14 @@ function(ftk_cli_test name)
       list(APPEND _defs "-DEXPECT_${opt}=${T_${opt}}")
     endif()
   endforeach()
+  list(JOIN T_IGNORE "|" _ignore)
   if(T_SAME_AS)
     list(JOIN T_SAME_AS "|" _same)
-    list(JOIN T_IGNORE "|" _ignore)
     list(APPEND _defs "-DCOMPARE_ARGS=${_same}" "-DIGNORE_COLUMNS=${_ignore}")
-  elseif(T_DIFFERENT_FROM)
+  endif()
+  if(T_DIFFERENT_FROM)
     list(JOIN T_DIFFERENT_FROM "|" _other)
-    list(JOIN T_IGNORE "|" _ignore)
-    list(APPEND _defs "-DCOMPARE_ARGS=${_other}" "-DIGNORE_COLUMNS=${_ignore}"
-      "-DEXPECT_DIFFERENT=ON")
+    list(APPEND _defs "-DDIFFERENT_ARGS=${_other}" "-DIGNORE_COLUMNS=${_ignore}")
   endif()
   if(T_VALUES)
     list(APPEND _defs "-DEXPECT_VALUES=${_values}")
@@ -79,6 +81,8 @@ function(ftk_cli_test name)
 endfunction()
 
 set(_pose_header "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,sigma_4,sigma_5,sigma_6")
+# The PA-10 at its table θ: pose and σ from tests/apps/dh_reference.py (±1e-12; the rank-2
+# point of docs/theory.md §4).
 set(_pa10_table_values
   dof=7 task=pose
   "x~-1e-12:1e-12" "y~0.414066557615572:0.414066557617572" "z~-0.405013968228164:-0.405013968226164"
@@ -101,6 +105,7 @@ ftk_cli_test(analyze.pa10_precision ARGS --dh "${_baselines}/pa10.csv"
 ftk_cli_test(analyze.pa10_relative ARGS --dh data/baselines/pa10.csv WORKDIR "${PROJECT_SOURCE_DIR}"
   HEADER "${_pose_header}" VALUES dof=7 "sigma_6<1e-9")
 
+# Another configuration: pose and σ from tests/apps/dh_reference.py at that q (±1e-12).
 ftk_cli_test(analyze.q_override ARGS --dh "${_baselines}/pa10.csv" --q "10,-30,20,60,-45,15,5"
   HEADER "${_pose_header}"
   VALUES "x~0.252081149088418:0.252081149090418" "y~0.261284030195093:0.261284030197093"
@@ -119,6 +124,7 @@ ftk_cli_test(analyze.q_negative ARGS --dh "${_baselines}/pa10.csv" --q "-10, 0,0
 ftk_cli_test(analyze.q_equals ARGS --dh "${_baselines}/pa10.csv" --q=0,0,90,154.16,90,0,0
   VALUES ${_pa10_table_values})
 
+# The 4-joint baseline's task from its '# task:' line: pose and σ from tests/apps/dh_reference.py.
 ftk_cli_test(analyze.4dof_task_from_file ARGS --dh "${_baselines}/4dof.csv"
   HEADER "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3"
   VALUES dof=4 task=position "x~0.410634505966430:0.410634505968430" "y~-0.500000000001:-0.499999999999"
@@ -148,6 +154,10 @@ ftk_cli_test(analyze.bad_task RC 2 ARGS --dh "${_baselines}/pa10.csv" --task pos
   STDERR "^ftk_analyze: --task: posture not in")
 ftk_cli_test(analyze.q_count RC 2 ARGS --dh "${_baselines}/pa10.csv" --q 0,0,90
   STDERR "^ftk_analyze: --q has 3 angles, but [^ ]*pa10.csv has 7 joints\n")
+# An empty angle is an error, not dropped (which would shift the angles after it to the wrong
+# joints and, with one too many given, pass the count check).
+ftk_cli_test(analyze.q_empty_angle RC 2 ARGS --dh "${_baselines}/pa10.csv" --q "0,0,,0,0,0,0,0"
+  STDERR "^ftk_analyze: --q: angle 3 '' is not a finite number of degrees")
 ftk_cli_test(analyze.q_not_a_number RC 2 ARGS --dh "${_baselines}/pa10.csv" --q "0,0,9x,0,0,0,0"
   STDERR "^ftk_analyze: --q: angle 3 '9x' is not a finite number of degrees")
 ftk_cli_test(analyze.q_nan RC 2 ARGS --dh "${_baselines}/pa10.csv" --q "0,0,0,nan,0,0,0"
@@ -206,10 +216,12 @@ ftk_cli_test(analyze.verify_locked_4dof ARGS --dh "${_baselines}/4dof.csv" --ver
 # --find-max: the largest manifold anywhere, well above the source's claimed maximum 20.45.
 ftk_cli_test(analyze.find_max_4dof ARGS --dh "${_baselines}/4dof.csv" --find-max
   VALUES "size>24.7" "fraction>0.98")
-# The same seed gives the same row; another seed draws other random starts, so --find-max ends
-# at another location (a --seed that were ignored would give the same row).
+# The same seed gives the same row, and not the row of the default seed 1: a --seed that were
+# ignored would give that one. Another seed draws other random starts, so --find-max ends at
+# another location.
 ftk_cli_test(analyze.seed_deterministic ARGS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3
-  SAME_AS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3)
+  SAME_AS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3
+  DIFFERENT_FROM --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40)
 ftk_cli_test(analyze.seed_matters ARGS --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 3
   DIFFERENT_FROM --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 4)
 # --trace: every sample, in the documented columns, with finite numbers.
@@ -229,9 +241,15 @@ endif()
 ftk_cli_test(analyze.trace_is_input RC 2 ARGS --dh arm.csv --trace ./arm.csv
   COPY "${_baselines}/4dof.csv=${_cli_work}/analyze.trace_is_input/arm.csv" UNCHANGED arm.csv
   STDOUT "^$" STDERR "^ftk_analyze: --trace: \\./arm\\.csv is the robot file")
+# An output that cannot be written is exit code 4 (README), with the file in the message and no
+# row on stdout: the trace into a "directory" that is a file.
+ftk_cli_test(analyze.trace_unwritable RC 4 ARGS --dh "${_baselines}/4dof.csv"
+  --trace "${_baselines}/4dof.csv/trace.csv"
+  STDOUT "^$" STDERR "^ftk_analyze: [^\n]*4dof\\.csv/trace\\.csv: error: cannot create the file")
 # Modified DH (Craig): the 4-joint baseline rewritten row by row (alpha_{i-1}, a_{i-1}, d_i,
-# theta_i; the last link a_4 as the tool frame) is the same arm: the pose of the standard table
-# (numpy, 1e-12) and the same manifolds.
+# theta_i; the last link a_4 as the tool frame) is the same arm: the pose and σ of the standard
+# table (tests/apps/dh_reference.py, ±1e-12) and its manifolds (docs/theory.md §4: 14.67 and
+# the ranges, ±0.05).
 ftk_cli_test(analyze.modified_dh ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_modified.csv"
   VALUES dof=4 task=position "x~0.410634505966430:0.410634505968430"
     "y~-0.500000000001:-0.499999999999" "z~0.300236747650724:0.300236747652724"
@@ -244,6 +262,28 @@ ftk_cli_test(analyze.orientation_ignores_lengths
   ARGS --dh "${_baselines}/4dof.csv" --task orientation VALUES task=orientation "size>0"
   SAME_AS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_other_lengths.csv" --task orientation
   IGNORE x y z)
+# The orientation task through the measure, with a known answer: the joints 1 and 2 of
+# tests/apps/data/orientation_parallel.csv have parallel axes, so the orientation depends on
+# θ1 + θ2 only and every manifold is θ1 = t, θ2 = c − t with θ3, θ4 fixed (closed form, see the
+# file): ranges 2π, 2π, 0, 0, size 4π = 12.566370614359172. Pose and σ (φ, 1, 1/φ, φ the golden
+# ratio) from tests/apps/dh_reference.py, ±1e-12. (The position task of the same table measures
+# 2.72: the task decides.) The same table in modified DH (Craig's rows and a tool frame) is the
+# same arm: the same figures.
+set(_orientation_values dof=4 task=orientation
+  "x~1.007647405082355:1.007647405084355" "y~0.06215025830143965:0.06215025830343965"
+  "z~0.3707106781176548:0.3707106781196548" "qw~0.09904576054028762:0.09904576054228762"
+  "qx~-0.8923991008335228:-0.8923991008315228" "qy~-0.2391176183953345:-0.2391176183933345"
+  "qz~-0.3696438106153861:-0.3696438106133861" "sigma_1~1.618033988748895:1.618033988750895"
+  "sigma_2~0.999999999999:1.000000000001" "sigma_3~0.6180339887488948:0.6180339887508948"
+  "size~12.56637061435:12.56637061436" "optimal_size~25.1327412287:25.1327412288"
+  "range_1~6.283185307:6.28318530718" "range_2~6.283185307:6.28318530718" "range_3~0:1e-9"
+  "range_4~0:1e-9" "manifolds>0")
+ftk_cli_test(analyze.orientation_parallel
+  ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/orientation_parallel.csv"
+  VALUES ${_orientation_values})
+ftk_cli_test(analyze.orientation_parallel_modified
+  ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/orientation_parallel_modified.csv"
+  VALUES ${_orientation_values})
 # --kinematics-only: the first form, exactly.
 ftk_cli_test(analyze.kinematics_only ARGS --dh "${_baselines}/pa10.csv" --kinematics-only
   STDOUT "^${_pose_header}\n[^\n]*\n$")
@@ -347,10 +387,12 @@ ftk_cli_test(analyze.design_measure_union FIXTURE design_measure_union
 ftk_cli_test(design.empty_cells EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
   --max-evaluations 3 VALUES status=budget "size_eq7=" "size_locked=")
 
-# --time-limit ends a run that would take a minute (the 8-joint baseline): status budget. The
-# bound on the seconds is loose; it only says the run did not go on to the end.
-ftk_cli_test(design.time_limit EXE "${_design}" ARGS --dh "${_baselines}/8dof.csv" --time-limit 2
-  --quiet VALUES status=budget "seconds<40" TIMEOUT 600)
+# --time-limit: a limit shorter than any size evaluation (one drives the arm to a singularity and
+# traces its manifolds, far more than a nanosecond) ends the run right after the baseline is
+# measured, whatever the machine's speed: status budget after 1 evaluation. Without it the same
+# command goes on to the optimum (design.4dof).
+ftk_cli_test(design.time_limit EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --time-limit 1e-9
+  --quiet VALUES status=budget evaluations=1 "size>0")
 
 # ---- output safety: exit code 4, outputs that are the input, --out-dir all or nothing ------------
 ftk_cli_test(design.out_unwritable EXE "${_design}" RC 4
@@ -371,24 +413,41 @@ ftk_cli_test(design.out_dir_all_or_nothing EXE "${_design}" RC 4
   COPY "${_baselines}/4dof.csv=${_cli_work}/design.out_dir_all_or_nothing/out" UNCHANGED out
   ABSENT ".out.*" "design_*" STDOUT "^$" STDERR "^ftk_design: [^\n]*out: error: exists and is not a directory")
 
-# ---- interrupts: SIGINT or SIGTERM stops a run (exit 5, the designs so far written whole), a
-# second SIGINT exits at once (130, nothing written). The 8-joint baseline with 4 restarts runs
-# for minutes; the bounds are generous (the machine may be loaded) but far below that.
+# ---- interrupts: SIGINT or SIGTERM stops a run (exit 5, the designs so far written whole, the
+# ones under way with status interrupted and their size so far), a second SIGINT exits at once
+# (130, nothing written). The 8-joint baseline with 4 restarts runs for minutes; the bounds are
+# generous (the machine may be loaded) but far below that.
 set(_signal "${CMAKE_CURRENT_LIST_DIR}/run_signal.sh")
-foreach(_case "int;5;INT" "term;5;TERM" "int_twice;130;INT,INT")
+# Each run must end within 1 s of the (last) signal: every measure checks the stop flag at each
+# step (ftk/stop_flag.hpp), so not even an evaluation under way delays the exit.
+set(_interrupted_row "^[0-9]+,[0-9]+,coordinate,interrupted,[0-9]")
+foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
+              "int_twice;130;INT,INT;-")
   list(GET _case 0 _name)
   list(GET _case 1 _rc)
   list(GET _case 2 _signals)
+  list(GET _case 3 _pattern)
   add_test(NAME cli.design.signal_${_name}
-    COMMAND sh "${_signal}" ${_rc} ${_signals} 2 20 "${_cli_work}/design.signal_${_name}"
-      designs.csv $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv" --restarts 4
-      --threads 2 --quiet --out designs.csv)
+    COMMAND sh "${_signal}" ${_rc} ${_signals} 2 1 "${_cli_work}/design.signal_${_name}"
+      designs.csv "${_pattern}" $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv"
+      --restarts 4 --threads 2 --quiet --out designs.csv)
   set_tests_properties(cli.design.signal_${_name} PROPERTIES TIMEOUT 120)
 endforeach()
-# --find-max stops between its starts and prints the largest location found so far.
+# --measure union for r = 2: the objective is the size itself, so a run interrupted before its
+# final measure keeps the locked-joint figure (size_locked, the 11th column, not empty); with the
+# default eq. 7 objective (a --measure that were ignored) it would be empty (README). The signal
+# comes 8 s after the start, when the baseline's own measure (about 2 s) is done.
+add_test(NAME cli.design.signal_measure_union
+  COMMAND sh "${_signal}" 5 INT 8 1 "${_cli_work}/design.signal_measure_union" designs.csv
+    "^1,1,coordinate,interrupted,([^,]*,){6}[0-9]" $<TARGET_FILE:ftk_design>
+    --dh "${_baselines}/8dof.csv" --measure union --quiet --out designs.csv)
+set_tests_properties(cli.design.signal_measure_union PROPERTIES TIMEOUT 120)
+# --find-max stops between its starts and prints the largest location found so far: a row of
+# the 8-joint arm with a size.
 add_test(NAME cli.analyze.signal_find_max
-  COMMAND sh "${_signal}" 5 INT 2 20 "${_cli_work}/analyze.signal_find_max" stdout.txt
-    $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/8dof.csv" --find-max --find-max-starts 1000000)
+  COMMAND sh "${_signal}" 5 INT 2 1 "${_cli_work}/analyze.signal_find_max" stdout.txt
+    "^8,pose,([^,]*,){13}([1-9]|0\\.)" $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/8dof.csv"
+    --find-max --find-max-starts 1000000)
 set_tests_properties(cli.analyze.signal_find_max PROPERTIES TIMEOUT 120)
 
 # ---- URDF input: --urdf, --base, --tip, --to-dh (ftk::urdf) ------------------------------------

@@ -8,8 +8,9 @@
 #   EXPECT_FILE     a file (relative to WORKDIR) the run must write, removed before the run;
 #   EXPECT_FILE_MATCHES  a regex its content must match
 #   COMPARE_ARGS    "|"-separated arguments of a second run whose stdout must equal the first's,
-#                   once the columns named in IGNORE_COLUMNS ("|"-separated) are dropped;
-#                   with EXPECT_DIFFERENT=ON it must differ instead
+#                   once the columns named in IGNORE_COLUMNS ("|"-separated) are dropped
+#   DIFFERENT_ARGS  the same for a run whose stdout must differ from the first's (both may be
+#                   given: e.g. the same seed gives the same row and another seed another one)
 #   SAVE_STDOUT     a file (relative to WORKDIR) that receives stdout, for tests that read it
 #   COPY            "src=dst" file copied before the run (e.g. a probe into an install tree)
 #   REMOVE          file removed after the run
@@ -152,24 +153,33 @@ function(_drop_columns text out_var)
   set(${out_var} "${_kept}" PARENT_SCOPE)
 endfunction()
 
-if(DEFINED COMPARE_ARGS)
-  string(REPLACE "|" ";" _args2 "${COMPARE_ARGS}")
+# Runs EXE with the "|"-separated `args` and compares its stdout with the first run's.
+function(_compare_run args expect_different)
+  string(REPLACE "|" ";" _args2 "${args}")
   execute_process(COMMAND "${EXE}" ${_args2}
     WORKING_DIRECTORY "${WORKDIR}"
     RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
   _drop_columns("${out}" _a)
   _drop_columns("${out2}" _b)
+  set(_f "${_failures}")
   if(NOT "${rc2}" STREQUAL "${rc}")
-    string(APPEND _failures "the second run exited with ${rc2}, the first with ${rc}\n")
+    string(APPEND _f "the run with ${args} exited with ${rc2}, the first with ${rc}\n")
   endif()
-  if(EXPECT_DIFFERENT AND _a STREQUAL _b)
-    string(APPEND _failures "the second run (${COMPARE_ARGS}) printed the same\n")
-  elseif(NOT EXPECT_DIFFERENT AND NOT _a STREQUAL _b)
-    string(APPEND _failures "the second run (${COMPARE_ARGS}) printed something else:\n${out2}\n")
+  if(expect_different AND _a STREQUAL _b)
+    string(APPEND _f "the run with ${args} printed the same\n")
+  elseif(NOT expect_different AND NOT _a STREQUAL _b)
+    string(APPEND _f "the run with ${args} printed something else:\n${out2}\n")
   endif()
   if(NOT out MATCHES "\n[^\n]")
-    string(APPEND _failures "nothing to compare: no data row\n")
+    string(APPEND _f "nothing to compare: no data row\n")
   endif()
+  set(_failures "${_f}" PARENT_SCOPE)
+endfunction()
+if(DEFINED COMPARE_ARGS)
+  _compare_run("${COMPARE_ARGS}" FALSE)
+endif()
+if(DEFINED DIFFERENT_ARGS)
+  _compare_run("${DIFFERENT_ARGS}" TRUE)
 endif()
 
 if(DEFINED EXPECT_HEADER OR DEFINED EXPECT_VALUES)

@@ -1,14 +1,16 @@
 #!/bin/sh
 # Interrupts a tool and checks how it ends (ctest runs it; POSIX sh, kill, sleep):
-#   run_signal.sh RC SIGNALS DELAY BOUND WORKDIR OUT EXE ARGS...
+#   run_signal.sh RC SIGNALS DELAY BOUND WORKDIR OUT PATTERN EXE ARGS...
 # starts EXE ARGS in WORKDIR, sends each signal of SIGNALS (comma-separated, e.g. INT or
 # INT,INT) DELAY seconds after the start and 0.5 s after one another, and expects exit code RC
 # within BOUND seconds of the last signal. With RC 5 the CSV file OUT (relative to WORKDIR;
 # stdout.txt is the tool's standard output) must hold a header and at least one row, every row
-# whole (as many cells as the header, a final newline); with any other RC, OUT must not exist.
+# whole (as many cells as the header, a final newline), and a line of it must match PATTERN
+# (an extended regular expression, e.g. the status of the rows so far; - for none); with any
+# other RC, OUT must not exist.
 set -u
-rc_expected=$1 signals=$2 delay=$3 bound=$4 workdir=$5 out=$6
-shift 6
+rc_expected=$1 signals=$2 delay=$3 bound=$4 workdir=$5 out=$6 pattern=$7
+shift 7
 command="$*"
 mkdir -p "$workdir" && cd "$workdir" || exit 1
 rm -f "$out"
@@ -48,6 +50,7 @@ if [ "$rc_expected" = 5 ]; then
   [ "$(tail -c 1 "$out" | od -An -c | tr -d ' ')" = '\n' ] || fail "$out does not end a row"
   awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { if (NR < 2 || bad) exit 1 }' "$out" ||
     fail "$out is not a header and whole rows:$(cat "$out")"
+  [ "$pattern" = - ] || grep -Eq "$pattern" "$out" || fail "no line of $out matches '$pattern':$(cat "$out")"
   cat "$out"
 else
   [ ! -e "$out" ] || fail "$out was written"

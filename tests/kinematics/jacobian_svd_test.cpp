@@ -321,19 +321,32 @@ TEST(JacobianSvd, Pa10TableConfigurationHasTwoZeroSingularValues) {
 
 // ---- no heap allocation for fixed sizes --------------------------------------------------------
 
+// The watch itself, against allocations whose count is known: one Eigen matrix of dynamic size
+// is one Eigen allocation (and no operator new: Eigen allocates with malloc), one std::vector is
+// one operator new (and no Eigen allocation), fixed-size arithmetic is none of either, and what
+// happens after stop() is not counted.
 TEST(NoAllocation, WatchDetectsAllocations) {
-  AllocationWatch watch;
+  AllocationWatch eigen;
   Eigen::MatrixXd big(20, 20);
   big.setZero();
-  watch.stop();
-  std::vector<int> v(100, 1);  // outside: not counted
-  EXPECT_GE(watch.eigen_allocations(), 1);
-  EXPECT_GE(watch.new_calls(), 0);
-  AllocationWatch watch2;
+  eigen.stop();
+  std::vector<int> v(100, 1);  // after stop(): not counted
+  EXPECT_EQ(eigen.eigen_allocations(), 1);
+  EXPECT_EQ(eigen.new_calls(), 0);
+
+  AllocationWatch standard;
   std::vector<int> w(100, 1);
-  watch2.stop();
-  EXPECT_GE(watch2.new_calls(), 1);
-  EXPECT_EQ(big(3, 3) + v[0] + w[0], 2);
+  standard.stop();
+  EXPECT_EQ(standard.new_calls(), 1);
+  EXPECT_EQ(standard.eigen_allocations(), 0);
+
+  AllocationWatch none;
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m = m * m + Eigen::Matrix4d::Constant(1.0);
+  none.stop();
+  EXPECT_EQ(none.new_calls(), 0);
+  EXPECT_EQ(none.eigen_allocations(), 0);
+  EXPECT_EQ(big(3, 3) + v[0] + w[0] + m(0, 0), 4);
 }
 
 // For N = Eigen::Dynamic the kinematics, the derivatives and everything built on an SVD allocate

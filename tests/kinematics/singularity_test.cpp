@@ -64,7 +64,7 @@ TEST(SingularityFinder, AlreadySingularStartStaysPut) {
   const ftk::SingularityResult r = finder.drive(q);
   EXPECT_TRUE(r.converged());
   EXPECT_EQ(r.iterations, 0);
-  EXPECT_EQ(r.rank_deficiency, 2);
+  EXPECT_EQ(r.rank_deficiency, 2);  // σ5 = σ6 = 0 (docs/theory.md §4, the PA-10's torus)
   EXPECT_EQ((q - q0).norm(), 0);
 }
 

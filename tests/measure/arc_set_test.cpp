@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace {
+namespace ftk_test {
 
 using ftk::ArcSet;
 using ftk::kPi;
@@ -340,4 +340,4 @@ TEST(ArcSet, BruteForceGridSelfCheck) {
   EXPECT_NEAR(grid_measure({{-40, -39}}), 1.0, 2 * kBinWidth);
 }
 
-}  // namespace
+}  // namespace ftk_test

@@ -15,13 +15,13 @@
 #include "ftk/measure/locked_joint.hpp"
 #include "ftk/measure/size.hpp"
 #include "support/baselines.hpp"
+#include "support/sample_arms.hpp"
 
-namespace {
+namespace ftk_test {
 
 using ftk::deg_to_rad;
 using ftk::kPi;
 using ftk::kTwoPi;
-using ftk_test::Vec;
 
 ftk::DhTable with_limits(ftk::DhTable t, const std::vector<std::pair<double, double>>& deg) {
   for (std::size_t i = 0; i < deg.size(); ++i) {
@@ -83,10 +83,7 @@ TEST(JointLimits, ArcsInsideAndTheFractionOfAStep) {
 // −cos θ1, so θ3 = ±(180° − θ1): the limits keep the elbow θ3 = 180° − θ1 ≤ 100°, i.e.
 // θ1 ∈ [80°, 120°] and θ3 ∈ [60°, 100°]. The manifold is cut at θ3 = 100° and at θ1 = 120°.
 ftk::DhTable limited_planar_arm() {
-  ftk::DhTable t;
-  t.rows.resize(3);
-  for (ftk::DhRow& r : t.rows) r.a = 1;
-  return with_limits(t, {{30, 120}, {-ftk::kInf, ftk::kInf}, {0, 100}});
+  return with_limits(planar_three_link(1, 1, 1), {{30, 120}, {-ftk::kInf, ftk::kInf}, {0, 100}});
 }
 
 Eigen::Isometry3d planar_target() {
@@ -124,9 +121,7 @@ TEST(JointLimits, TracerCutsThePlanarManifoldAtTheLimits) {
   options.trace.limits = true;
   options.ik_starts = 32;
   const Vec<3> start = planar_solution(deg_to_rad(100));
-  ASSERT_LT(
-      ftk::task_distance<ftk::Task::planar>(planar_target(), ftk_test::tool_pose(model, start)),
-      1e-12);
+  ASSERT_LT(ftk::task_distance<ftk::Task::planar>(planar_target(), tool_pose(model, start)), 1e-12);
   const ftk::TraceResult m =
       ftk::trace_manifolds<ftk::Task::planar, 3>(model, planar_target(), start, options);
   EXPECT_NEAR(m.range(0), deg_to_rad(40), 1e-6);
@@ -204,7 +199,7 @@ ftk::SizeResult expect_limited_agreement(const ftk::DhTable& t) {
 
 TEST(JointLimits, TracerAndLockedSweepAgreeOnTheFourJointBaseline) {
   // ±100° around the table configuration on every joint: the limits cut the manifolds.
-  ftk::DhTable t = ftk_test::baseline("4dof.csv");
+  ftk::DhTable t = baseline("4dof.csv");
   for (ftk::DhRow& row : t.rows) {
     row.lower = row.theta - deg_to_rad(100);
     row.upper = row.theta + deg_to_rad(100);
@@ -242,4 +237,4 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
   EXPECT_LT(r.ranges[3], 1e-6);
 }
 
-}  // namespace
+}  // namespace ftk_test

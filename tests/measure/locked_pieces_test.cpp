@@ -13,8 +13,9 @@
 #include "ftk/measure/locked/sweep_grid.hpp"
 #include "ftk/random.hpp"
 #include "support/eigen_near.hpp"
+#include "support/sample_arms.hpp"
 
-namespace {
+namespace ftk_test {
 
 using ftk::kPi;
 using ftk::kTwoPi;
@@ -24,14 +25,7 @@ using LockedIk = ftk::locked::LockedIk<Task::planar, 3>;
 
 constexpr double kL1 = 1.0, kL2 = 0.8, kL3 = 0.5, kR = 1.2;  // links; the target (kR, 0)
 
-ftk::DhTable planar_arm() {
-  ftk::DhTable t;
-  t.rows.resize(3);
-  t.rows[0].a = kL1;
-  t.rows[1].a = kL2;
-  t.rows[2].a = kL3;
-  return t;
-}
+ftk::DhTable arm() { return planar_three_link(kL1, kL2, kL3); }
 
 Eigen::Isometry3d target() {
   Eigen::Isometry3d x_d = Eigen::Isometry3d::Identity();
@@ -125,7 +119,7 @@ TEST(LockedAngles, WrappedDistanceIsTheLargestJointDifferenceOnTheCircle) {
 // --- LockedIk --------------------------------------------------------------------------------
 
 TEST(LockedIk, SolvesWithTheLockedJointExactlyAtItsAngle) {
-  const ftk::Model<3> model(planar_arm());
+  const ftk::Model<3> model(arm());
   const ftk::LockedJointOptions options;
   LockedIk ik(model, target(), options);
   ik.lock(0);
@@ -144,7 +138,7 @@ TEST(LockedIk, SolvesWithTheLockedJointExactlyAtItsAngle) {
 }
 
 TEST(LockedIk, ASolutionOutsideTheLimitsIsNoSolution) {
-  ftk::DhTable table = planar_arm();
+  ftk::DhTable table = arm();
   table.rows[2].lower = -0.5;  // the elbow-up solutions have θ3 ≈ 1.5..2.6: outside
   table.rows[2].upper = 0.5;
   const ftk::Model<3> model(table);
@@ -162,7 +156,7 @@ TEST(LockedIk, ASolutionOutsideTheLimitsIsNoSolution) {
 }
 
 TEST(LockedIk, TheBudgetStopsItAndSaysWhy) {
-  const ftk::Model<3> model(planar_arm());
+  const ftk::Model<3> model(arm());
   ftk::LockedJointOptions options;
   options.max_solves = 3;
   LockedIk ik(model, target(), options);
@@ -185,7 +179,7 @@ TEST(LockedIk, TheBudgetStopsItAndSaysWhy) {
 // --- Seeds and multi-start -------------------------------------------------------------------
 
 TEST(LockedSeeds, KeepsDistinctPolishedSolutionsOnly) {
-  const ftk::Model<3> model(planar_arm());
+  const ftk::Model<3> model(arm());
   ftk::LockedJointOptions options;
   options.seed_search = 0;
   LockedIk ik(model, target(), options);
@@ -211,7 +205,7 @@ TEST(LockedSeeds, KeepsDistinctPolishedSolutionsOnly) {
 }
 
 TEST(LockedSeeds, MultistartFindsASolutionWhereOneExistsOnly) {
-  const ftk::Model<3> model(planar_arm());
+  const ftk::Model<3> model(arm());
   ftk::LockedJointOptions options;
   LockedIk ik(model, target(), options);
   ik.lock(0);
@@ -232,4 +226,4 @@ TEST(LockedSeeds, MultistartFindsASolutionWhereOneExistsOnly) {
   EXPECT_EQ(ik.solves() - before, 2 + options.multistart);
 }
 
-}  // namespace
+}  // namespace ftk_test

@@ -17,23 +17,15 @@
 #include "ftk/measure/tracer/traced_record.hpp"
 #include "ftk/random.hpp"
 #include "support/eigen_near.hpp"
+#include "support/sample_arms.hpp"
 
-namespace {
+namespace ftk_test {
 
 using ftk::kPi;
 using ftk::kTwoPi;
 using ftk::Task;
 using Vec3 = Eigen::Vector3d;
 using Corrector = ftk::tracer::Corrector<Task::planar, 3>;
-
-ftk::DhTable planar_arm(double l1, double l2, double l3) {
-  ftk::DhTable t;
-  t.rows.resize(3);
-  t.rows[0].a = l1;
-  t.rows[1].a = l2;
-  t.rows[2].a = l3;
-  return t;
-}
 
 // The tool of a planar 3-link arm in closed form: Σ l_k (cos φ_k, sin φ_k), φ_k = θ_1 + … + θ_k.
 Eigen::Vector2d planar_tool(const Vec3& l, const Vec3& q) {
@@ -170,7 +162,7 @@ TEST(BranchCoverage, DexterityKeepsTheMinimumAndTheArcBelowTheThreshold) {
 
 TEST(Corrector, ConvergesBackOntoTheSolutionSetFromAPerturbedPoint) {
   const Vec3 l(1.0, 0.8, 0.5);
-  const ftk::Model<3> model(planar_arm(l[0], l[1], l[2]));
+  const ftk::Model<3> model(planar_three_link(l[0], l[1], l[2]));
   Corrector corrector(model, ftk::TraceOptions{});
   const Vec3 solution(0.4, -0.7, 1.1);
   const Eigen::Vector2d x = planar_tool(l, solution);
@@ -193,7 +185,7 @@ TEST(Corrector, ConvergesBackOntoTheSolutionSetFromAPerturbedPoint) {
 TEST(Corrector, PredictorCorrectorStepsAlongTheCurve) {
   // Reaching the base with three equal links: θ2 = θ3 = 120°, θ1 free. The curve is the
   // straight line θ1 ↦ (θ1, 2π/3, 2π/3), so one step moves γ along (1, 0, 0).
-  const ftk::Model<3> model(planar_arm(1, 1, 1));
+  const ftk::Model<3> model(planar_three_link(1, 1, 1));
   Corrector corrector(model, ftk::TraceOptions{});
   corrector.set_target(point_target(0, 0));
   const Vec3 q(0.3, 2 * kPi / 3, 2 * kPi / 3);
@@ -215,7 +207,7 @@ TEST(Corrector, PredictorCorrectorStepsAlongTheCurve) {
 // --- cut_at_limit ----------------------------------------------------------------------------
 
 TEST(LimitCut, EndsTheStepWhereTheJointReachesItsLimitOnTheManifold) {
-  ftk::DhTable table = planar_arm(1, 1, 1);
+  ftk::DhTable table = planar_three_link(1, 1, 1);
   table.rows[0].lower = -1;
   table.rows[0].upper = 0.5;
   const ftk::Model<3> model(table);
@@ -241,7 +233,7 @@ TEST(LimitCut, EndsTheStepWhereTheJointReachesItsLimitOnTheManifold) {
 // at the target, θ = (0, π + s, π). J = [[0 0 0], [1 0 1]] has rank 1, so the probe must find
 // the four directions ±(1, 0, −1)/√2 and ±(0, 1, 0).
 struct Crossing {
-  ftk::Model<3> model{planar_arm(1, 1, 1)};
+  ftk::Model<3> model{planar_three_link(1, 1, 1)};
   Corrector corrector{model, ftk::TraceOptions{}};
   Vec3 point{0, kPi, kPi};
   Crossing() { corrector.set_target(point_target(1, 0)); }
@@ -275,7 +267,7 @@ TEST(BranchProbe, FindsTheFourBranchDirectionsAtACrossing) {
 
 TEST(BranchProbe, AFullyStretchedArmHasNoBranches) {
   // The workspace boundary: the solution set is the single point θ = 0.
-  const ftk::Model<3> model(planar_arm(1, 0.7, 0.4));
+  const ftk::Model<3> model(planar_three_link(1, 0.7, 0.4));
   Corrector corrector(model, ftk::TraceOptions{});
   corrector.set_target(point_target(2.1, 0));
   const auto probe = ftk::tracer::probe_branches(corrector, Vec3(Vec3::Zero()), 0.01, 0x5eed);
@@ -357,4 +349,4 @@ TEST(BranchQueue, RegularBranchesFirstThenSingularSetWalksInOrder) {
   EXPECT_EQ(order, (std::vector<std::pair<int, int>>{{0, 1}, {1, 1}, {0, 0}, {1, 0}}));
 }
 
-}  // namespace
+}  // namespace ftk_test

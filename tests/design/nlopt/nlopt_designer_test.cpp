@@ -60,8 +60,9 @@ TEST(NloptBackend, RejectsUnknownAlgorithmsListingTheChoices) {
   EXPECT_THROW(Designer4(t, DesignSpace(4), DesignOptions{}, "simplex"), InvalidArgument);
 }
 
-// The main job: n·2π = 25.13 rad from the 4-joint baseline (docs/theory.md §4), confirmed by the
-// locked-joint measure, with a local method and a modest budget.
+// The main job: n·2π = 25.13 rad from the 4-joint baseline, which measures 14.67 at its table
+// configuration (docs/theory.md §4), confirmed by the locked-joint measure, with each of two
+// local methods other than Nelder–Mead and a modest budget.
 TEST(NloptBackend, FourJointBaselineReachesTheOptimum) {
   const DhTable t = baseline("4dof.csv");
   DesignOptions o = small_budget(1500);
@@ -231,6 +232,18 @@ TEST(NloptBackend, StopFlagInterruptsARunningOptimizer) {
     EXPECT_GE(r.evaluations, 1);
     EXPECT_GT(r.size, 0);  // the best design so far is kept
   }
+}
+
+// A time limit shorter than any size evaluation ends the run right after the baseline is
+// measured, whatever the machine's speed; the budget alone would allow 200 evaluations.
+TEST(NloptBackend, ATimeLimitEndsTheRun) {
+  const DhTable t = baseline("4dof.csv");
+  DesignOptions o = small_budget(200);
+  o.time_limit = 1e-9;
+  const DesignResult r = Designer4(t, DesignSpace(4), o, "sbplx").run();
+  EXPECT_EQ(r.status, DesignStatus::budget);
+  EXPECT_EQ(r.evaluations, 1);  // the baseline only
+  EXPECT_GT(r.size, 0);
 }
 
 TEST(NloptBackend, BudgetStops) {
