@@ -72,11 +72,12 @@ TEST(Eq7Result, LowerBoundOnTheEightJointArm) {
   expect_lower_bound<Task::pose, 8>("8dof.csv", all);
 }
 
-// Where eq. 7 sees more than the locked-joint sweep (tests/data/8dof_fold.csv, a design of the
-// 8-joint arm): joint 5's sweep stops at a fold of θ5 on the manifold near 154°, where a 1° step
-// of θ5 takes a long walk, but the arm still reaches x_d with θ5 = 163° -- random multi-start
-// IK with joint 5 locked there finds it, independently of both measures -- and eq. 7's walks get
-// there. The reported size for redundancy ≥ 2 is the union of both measures' arcs.
+// A fold of θ5 on the manifold near 154° (tests/data/8dof_fold.csv, a design of the 8-joint
+// arm), where a 1° step of θ5 takes a long walk and the reduced arm is nearly singular: the arm
+// still reaches x_d with θ5 = 163° -- random multi-start IK with joint 5 locked there finds it,
+// independently of both measures. The locked sweep, whose IK keeps iterating while the error
+// still falls fast (locked/locked_ik.hpp), crosses the fold and certifies that angle; the
+// reported size for redundancy ≥ 2 is the union of both measures' arcs.
 TEST(Eq7Result, SizeIsTheUnionWhereTheLockedSweepMissesAFold) {
   const DhTable table = io::read_dh_csv(FTK_TEST_DATA_DIR "/8dof_fold.csv");
   const Model<8> model(table);
@@ -111,7 +112,7 @@ TEST(Eq7Result, SizeIsTheUnionWhereTheLockedSweepMissesAFold) {
     EXPECT_NEAR(report.ranges[i], both.measure(), 1e-12) << "joint " << i + 1;
     EXPECT_GE(report.ranges[i], std::max(l.ranges[i], e.ranges[i]) - 1e-12);
   }
-  EXPECT_GT(report.size, *report.size_locked + 0.5);  // joint 5's fold alone is worth 0.5 rad
+  EXPECT_TRUE(l.sets[4].contains(phi)) << "the locked sweep stops at the fold";
 }
 
 // The step budget over all runs bounds the cost of one estimate (some designs met by the

@@ -35,6 +35,7 @@
 #include "ftk/measure/tracer/branch_probe.hpp"
 #include "ftk/measure/tracer/corrector.hpp"
 #include "ftk/measure/tracer/coverage.hpp"
+#include "ftk/measure/tracer/exact_circles.hpp"
 #include "ftk/measure/tracer/limit_cut.hpp"
 #include "ftk/measure/tracer/manifold_graph.hpp"
 #include "ftk/measure/tracer/torus.hpp"
@@ -54,6 +55,8 @@ class ManifoldTracer {
       : options_(options),
         limits_(model, options.limits),
         corrector_(model, options),
+        model_(&model),
+        scale_(arm_scale(model)),
         n_(model.dof()) {
     if (n_ != m + 1)
       throw InvalidArgument("ManifoldTracer: redundancy 1 needs n = m + 1 joints (n = " +
@@ -88,8 +91,9 @@ class ManifoldTracer {
     if (corrector_.sigma_ratio() < Corrector::kSetRatio && singular_set_of(q) >= 0) return false;
     const int manifold = graph_.add_manifold();
     result_.manifolds = graph_.count_manifolds();
+    add_exact_circles(q);
     tracer::BranchQueue queue;
-    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100) {
+    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100 || cannot_step(q)) {
       add_node(q, manifold, queue);  // a singular start: the manifold begins with its branches
     } else {
       const JointVector v = corrector_.svd().null_vector(0);
@@ -137,6 +141,27 @@ class ManifoldTracer {
       result_.samples.push_back({manifold, branch, s, Eigen::VectorXd(q), cond});
   }
 
+  // Whether no step of eq. 6 leaves a nearly singular start q either way. IK converges to a
+  // degenerate singular solution (one where the task error grows with the third or higher power
+  // of the distance) only to a few 1e-7 of σ_m/σ_1, above the singular tolerance, and there
+  // the null vector is no tangent: such a start is a singular point, whose probes find the
+  // branches, or none when the manifold is that one point. Leaves the corrector at q.
+  bool cannot_step(const JointVector& q) {
+    if (!(corrector_.sigma_ratio() < options_.watch_ratio)) return false;
+    const JointVector v = corrector_.svd().null_vector(0);
+    const double cos_turn = std::cos(deg_to_rad(options_.max_turn_deg));
+    bool stepped = false;
+    for (const double sign : {1.0, -1.0}) {
+      double gamma = options_.step_initial;
+      JointVector next, tangent;
+      stepped = corrector_.predict_correct(q, JointVector(sign * v), gamma, options_.step_min,
+                                           cos_turn, next, tangent);
+      corrector_.evaluate(q);
+      if (stepped) break;
+    }
+    return !stepped;
+  }
+
   // Follows one branch from q along t until it closes on its start (with may_close: a regular
   // start), reaches a joint limit or a singular point, or runs out of budget. `from_node`: the
   // singular point it leaves, or -1. Returns whether it closed.
@@ -170,7 +195,7 @@ class ManifoldTracer {
       if (ends_at_singular_point(w, queue)) break;
       JointVector next, v;
       if (!corrector_.predict_correct(w.q, w.t, w.gamma, options_.step_min, cos_turn, next, v)) {
-        result_.complete = false;
+        if (!ends_at_stuck_point(w, queue)) result_.complete = false;
         break;
       }
       ++result_.steps;
@@ -235,6 +260,24 @@ class ManifoldTracer {
     return false;
   }
 
+  // Where no step is accepted close to a singular point (a degenerate one, where σ_m does not
+  // vanish linearly and locate_singular cannot reach it), the branch ends there and the point
+  // counts as singular: a known node within the probe radius takes the arrival, or else the
+  // point becomes a node whose probes, at the probe radius, find the branches past it.
+  bool ends_at_stuck_point(Walk& w, tracer::BranchQueue& queue) {
+    corrector_.evaluate(w.q);
+    if (!(corrector_.sigma_ratio() < options_.watch_ratio)) return false;
+    for (int k = 0; k < graph_.node_count(); ++k)
+      if (tracer::wrapped<N>(graph_.node(k).theta - w.q).norm() < options_.probe_radius) {
+        graph_.join(w.manifold, graph_.node(k).manifold);
+        graph_.mark_arrival(k, w.t);
+        return true;
+      }
+    const int node = add_node(w.q, w.manifold, queue);
+    graph_.mark_arrival(node, w.t);
+    return node >= 0;
+  }
+
   // Registers the singular point s_point of `manifold`, probes its branches and queues them;
   // returns its index. A point known already joins its manifold to `manifold` instead.
   int add_node(const JointVector& s_point, int manifold, tracer::BranchQueue& queue) {
@@ -247,6 +290,7 @@ class ManifoldTracer {
       result_.complete = false;
       return -1;
     }
+    add_exact_circles(s_point);
     tracer::BranchProbe<N> probe =
         tracer::probe_branches(corrector_, s_point, options_.probe_radius,
                                0x5eed + static_cast<std::uint64_t>(graph_.node_count()));
@@ -280,6 +324,33 @@ class ManifoldTracer {
       queue.push({index, static_cast<int>(c)}, added.singular_set[c]);
     cover_probe_legs(added);
     return index;
+  }
+
+  // The circles through q that the axes' geometry makes exact (tracer/exact_circles.hpp): added
+  // whole (within the limits), and kept as traced polylines so that a start on one is known.
+  // Leaves the corrector's kinematics and SVD at q.
+  void add_exact_circles(const JointVector& q) {
+    corrector_.evaluate(q);
+    for (const tracer::ExactCircle& c :
+         tracer::exact_circles<T, N>(*model_, corrector_.data(), scale_)) {
+      tracer::add_exact_circle<N>(c, q, limits_, result_.sets);
+      traced_.begin_branch();
+      for (int k = 0; k <= 64; ++k) {
+        JointVector p = q;
+        const double t = -kPi + kTwoPi * k / 64;
+        p[c.i] += t;
+        if (c.j >= 0) p[c.j] += c.sign * t;
+        if (limits_.inside(p)) traced_.add(p);
+      }
+    }
+  }
+
+  // The arm's size, the scale of the coaxiality tests: the sum of its lengths and offsets and
+  // of the base and tool offsets (at least 1).
+  static double arm_scale(const Model<N>& model) {
+    double s = model.base().translation().norm() + model.tool().translation().norm();
+    for (int i = 0; i < model.dof(); ++i) s += std::abs(model.a()[i]) + std::abs(model.d()[i]);
+    return std::max(s, 1.0);
   }
 
   // The probes stand at distance ρ from the point: cover that short leg too, up to a limit it
@@ -346,6 +417,8 @@ class ManifoldTracer {
   TraceOptions options_;
   JointLimits limits_;
   Corrector corrector_;
+  const Model<N>* model_;
+  double scale_;
   int n_;
   TraceResult result_;
   tracer::TracedRecord<N> traced_;

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "ftk/kinematics/ik.hpp"
+#include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/math.hpp"
@@ -45,6 +46,7 @@ class LockedIk {
       : x_d_(x_d),
         opt_(options),
         ik_(model, ik_options(options)),
+        svd_(model.dof()),
         limits_(model, options.limits),
         locked_(LockMask::Constant(model.dof(), false)),
         start_time_(std::chrono::steady_clock::now()) {}
@@ -60,7 +62,7 @@ class LockedIk {
   /// IK from q (the locked joint, if any, held where it is).
   IkResult solve(JointVector& q) {
     ++solves_;
-    IkResult r = ik_.solve(x_d_, q, locked_);
+    IkResult r = solve_polished(q);
     if (r.converged() && !limits_.inside(q)) r.status = IkStatus::stalled;
     return r;
   }
@@ -69,7 +71,7 @@ class LockedIk {
   IkResult solve_at(JointVector& q, double at) {
     q[joint_] = at;
     ++solves_;
-    IkResult r = ik_.solve(x_d_, q, locked_);
+    IkResult r = solve_polished(q);
     q[joint_] = at;
     if (!q.allFinite() || (r.converged() && !limits_.inside(q))) r.status = IkStatus::stalled;
     return r;
@@ -102,6 +104,39 @@ class LockedIk {
   const JointLimits& limits() const { return limits_; }
 
  private:
+  /// Rounds of further iterations a solve may take while its error still falls fast.
+  static constexpr int kPolishRounds = 9;
+
+  // Where the reduced arm reaches x_d only at (or near) a singular configuration of its own —
+  // at a fold of θ_i on the manifold, and everywhere on a manifold of singular points — DLS
+  // converges linearly, not quadratically, and the iterations of one solve end short of the
+  // tolerance while every step still lowers the error. Such a solve continues for up to
+  // kPolishRounds more rounds of as many iterations, each while the round before at least
+  // halved the error; an unreachable angle, where the error levels off at the least-squares
+  // residual, stops after one round.
+  //
+  // At a degenerate singular solution (where the error grows with the third or fourth power of
+  // the distance, as on a manifold of singular points of an exactly singular arm) even that
+  // ends short: the error stalls near 1e-10 while the solve moves along a flat valley. A solve
+  // that ends within options.rank_loss_ik_tolerance where the reduced Jacobian has lost rank
+  // counts as converged. Beyond a true boundary φ* of A_i the least-squares error grows at least
+  // quadratically in φ − φ*, so this widens A_i by at most ~1e-4 rad, the boundary tolerance.
+  IkResult solve_polished(JointVector& q) {
+    IkResult r = ik_.solve(x_d_, q, locked_);
+    for (int round = 0; round < kPolishRounds && r.status == IkStatus::max_iterations; ++round) {
+      const double before = r.distance;
+      r = ik_.solve(x_d_, q, locked_);
+      if (!(r.distance < 0.5 * before) && !r.converged()) break;
+    }
+    if (!r.converged() && r.distance <= opt_.rank_loss_ik_tolerance && q.allFinite()) {
+      svd_.compute(ik_.data(), locked_);  // the solver leaves its kinematics at q
+      const double s1 = svd_.sigma()[0];
+      if (!(s1 > 0) || svd_.sigma()[TaskTraits<T>::m - 1] <= 1e-3 * s1)
+        r.status = IkStatus::converged;
+    }
+    return r;
+  }
+
   static IkOptions ik_options(const LockedJointOptions& o) {
     IkOptions ik;
     ik.max_iterations = std::max(1, o.continuation_iterations);
@@ -112,6 +147,7 @@ class LockedIk {
   Eigen::Isometry3d x_d_;
   const LockedJointOptions& opt_;
   IkSolver<T, N> ik_;
+  JacobianSvd<T, N> svd_;
   JointLimits limits_;
   LockMask locked_;
   int joint_ = 0;

@@ -24,10 +24,12 @@ struct LockedJointOptions {
   double seed_tolerance = 1e-6;  ///< a seed must satisfy task_distance ≤ this (polished by IK)
   double max_jump = 1.0;  ///< a continuation step whose solution moves any joint further than
                           ///< this [rad] does not count as crossing the interval
-  int continuation_iterations = 30;  ///< IK iterations for a warm-started (continuation) solve
-  int multistart_iterations = 100;   ///< IK iterations for a cold (multi-start) solve
-  double ik_tolerance = 1e-11;       ///< IK convergence, on task_distance
-  bool limits = false;               ///< only configurations inside the model's joint limits count
+  int continuation_iterations = 30;      ///< IK iterations for a warm-started (continuation) solve
+  int multistart_iterations = 100;       ///< IK iterations for a cold (multi-start) solve
+  double ik_tolerance = 1e-11;           ///< IK convergence, on task_distance
+  double rank_loss_ik_tolerance = 1e-9;  ///< IK convergence where the reduced arm has lost rank
+                                         ///< (σ_m/σ_1 ≤ 1e-3 with the joint locked)
+  bool limits = false;  ///< only configurations inside the model's joint limits count
 };
 
 enum class LockedJointStatus {

@@ -114,6 +114,8 @@ class Corrector {
   double sigma_min() const { return svd_.sigma()[m - 1]; }
   double condition() const { return svd_.condition_number(); }
   const JacobianSvd<T, N>& svd() const { return svd_; }
+  /// The kinematics at the point last corrected or evaluated.
+  const Data<N>& data() const { return data_; }
 
   /// d σ_m / d s along the unit tangent t, at the point the SVD was computed at.
   double sigma_slope(const JointVector& t) {
