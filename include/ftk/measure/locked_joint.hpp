@@ -62,6 +62,7 @@ LockedJointResult<N> locked_joint_measure(const Model<N>& model, const Eigen::Is
     result.status = sweep.aborted() ? sweep.abort_status() : LockedJointStatus::no_solution;
     return result;
   }
+  sweep.add_exact_circles(model);
   for (int i = 0; i < n && !sweep.aborted(); ++i) sweep.sweep_joint(i);
   result.status = sweep.abort_status();
   const JointLimits limits(model, options.limits);

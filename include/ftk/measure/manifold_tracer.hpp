@@ -38,6 +38,7 @@
 #include "ftk/measure/tracer/exact_circles.hpp"
 #include "ftk/measure/tracer/limit_cut.hpp"
 #include "ftk/measure/tracer/manifold_graph.hpp"
+#include "ftk/measure/tracer/singular_set_walk.hpp"
 #include "ftk/measure/tracer/torus.hpp"
 #include "ftk/measure/tracer/trace_result.hpp"
 #include "ftk/measure/tracer/traced_record.hpp"
@@ -56,7 +57,7 @@ class ManifoldTracer {
         limits_(model, options.limits),
         corrector_(model, options),
         model_(&model),
-        scale_(arm_scale(model)),
+        scale_(tracer::arm_scale(model)),
         n_(model.dof()) {
     if (n_ != m + 1)
       throw InvalidArgument("ManifoldTracer: redundancy 1 needs n = m + 1 joints (n = " +
@@ -93,7 +94,8 @@ class ManifoldTracer {
     result_.manifolds = graph_.count_manifolds();
     add_exact_circles(q);
     tracer::BranchQueue queue;
-    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100 || cannot_step(q)) {
+    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100 ||
+        tracer::cannot_step(corrector_, q, options_)) {
       add_node(q, manifold, queue);  // a singular start: the manifold begins with its branches
     } else {
       const JointVector v = corrector_.svd().null_vector(0);
@@ -110,7 +112,7 @@ class ManifoldTracer {
       if (node.visited[job.dir]) continue;
       node.visited[job.dir] = true;
       if (node.singular_set[job.dir])
-        walk_singular_set(node.theta, node.starts[job.dir], manifold);
+        walk_set(node.theta, node.starts[job.dir], manifold);
       else
         trace_branch(node.starts[job.dir], node.dirs[job.dir], manifold, job.node, queue, false);
     }
@@ -122,6 +124,8 @@ class ManifoldTracer {
 
  private:
   using Corrector = tracer::Corrector<T, N>;
+  /// Consecutive crawling steps after which a branch ends at a stuck point.
+  static constexpr int kCrawlSteps = 64;
 
   // The branch being traced.
   struct Walk {
@@ -139,27 +143,6 @@ class ManifoldTracer {
     traced_.add(q);
     if (options_.record_samples)
       result_.samples.push_back({manifold, branch, s, Eigen::VectorXd(q), cond});
-  }
-
-  // Whether no step of eq. 6 leaves a nearly singular start q either way. IK converges to a
-  // degenerate singular solution (one where the task error grows with the third or higher power
-  // of the distance) only to a few 1e-7 of σ_m/σ_1, above the singular tolerance, and there
-  // the null vector is no tangent: such a start is a singular point, whose probes find the
-  // branches, or none when the manifold is that one point. Leaves the corrector at q.
-  bool cannot_step(const JointVector& q) {
-    if (!(corrector_.sigma_ratio() < options_.watch_ratio)) return false;
-    const JointVector v = corrector_.svd().null_vector(0);
-    const double cos_turn = std::cos(deg_to_rad(options_.max_turn_deg));
-    bool stepped = false;
-    for (const double sign : {1.0, -1.0}) {
-      double gamma = options_.step_initial;
-      JointVector next, tangent;
-      stepped = corrector_.predict_correct(q, JointVector(sign * v), gamma, options_.step_min,
-                                           cos_turn, next, tangent);
-      corrector_.evaluate(q);
-      if (stepped) break;
-    }
-    return !stepped;
   }
 
   // Follows one branch from q along t until it closes on its start (with may_close: a regular
@@ -186,6 +169,7 @@ class ManifoldTracer {
     keep_sample(q, manifold, branch, 0, w.cond);
     const double cos_turn = std::cos(deg_to_rad(options_.max_turn_deg));
     double far = 0;  // the furthest the branch has been from its start
+    int crawl = 0;   // consecutive steps shorter than 1e-3·step_max
     bool closed = false;
     while (true) {
       if (w.s > options_.max_branch_length || result_.steps >= options_.max_steps) {
@@ -207,7 +191,7 @@ class ManifoldTracer {
       w.s += ds;
       keep_sample(next, manifold, branch, w.s, cond_next);
       if (cut) break;  // the manifold ends at a joint limit
-      if (may_close && closes_on(start, w.q, next, ds, far)) {
+      if (may_close && tracer::closes_on<N>(start, w.q, next, ds, 4 * options_.step_max, far)) {
         w.cov.step(next, start, tracer::wrapped<N>(start - next).norm());
         closed = true;
         break;
@@ -216,19 +200,16 @@ class ManifoldTracer {
       w.t = v;
       w.cond = cond_next;
       if (w.gamma < options_.step_max) w.gamma = std::min(w.gamma * 1.5, options_.step_max);
+      // Steps far below step_max, one after another: the branch crawls towards a degenerate
+      // singular point that σ_m's slope does not find, and would spend the step budget there.
+      crawl = ds < 1e-3 * options_.step_max ? crawl + 1 : 0;
+      if (crawl >= kCrawlSteps) {
+        if (!ends_at_stuck_point(w, queue)) result_.complete = false;
+        break;
+      }
     }
     w.cov.add_to(result_.sets);
     return closed;
-  }
-
-  // Whether the step q → next passes the start of its branch, once the branch has been further
-  // than 4·step_max from it (far: that distance so far, updated).
-  bool closes_on(const JointVector& start, const JointVector& q, const JointVector& next, double ds,
-                 double& far) const {
-    far = std::max(far, tracer::wrapped<N>(next - start).norm());
-    return far > 4 * options_.step_max &&
-           tracer::distance_to_segment<N>(tracer::wrapped<N>(start - q), JointVector(next - q)) <
-               std::max(1e-5, 0.3 * ds);
   }
 
   // Where σ_m heads for zero within reach: locates the singular point, ends the branch there
@@ -294,35 +275,20 @@ class ManifoldTracer {
     tracer::BranchProbe<N> probe =
         tracer::probe_branches(corrector_, s_point, options_.probe_radius,
                                0x5eed + static_cast<std::uint64_t>(graph_.node_count()));
-    tracer::Node<N> node;
-    node.theta = s_point;
-    node.dirs = std::move(probe.dirs);
-    node.starts = std::move(probe.starts);
-    node.singular_set = std::move(probe.singular_set);
-    node.visited.assign(node.dirs.size(), false);
-    node.manifold = manifold;
-    for (const bool singular : node.singular_set) node.in_set = node.in_set || singular;
-    // A singular set already walked from another of its points is not walked again.
+    tracer::Node<N> node = tracer::node_of_probe(s_point, probe, manifold);
+    // A singular set already walked from another of its points is walked again only along
+    // directions that leave what was traced (tracer/singular_set_walk.hpp).
     const int known_set = node.in_set ? singular_set_of(s_point) : -1;
     if (known_set >= 0) graph_.join(manifold, graph_.node(known_set).manifold);
-    int walks = 0;
-    for (std::size_t c = 0; c < node.dirs.size(); ++c) {
-      if (!node.singular_set[c]) continue;
-      // Bound the work inside a singular set: a few spread-out directions only.
-      if (known_set >= 0 || walks++ >= options_.max_singular_set_walks) node.visited[c] = true;
-    }
-    SingularPoint sp;
-    sp.theta = s_point;
-    sp.rank_deficiency = probe.rank_deficiency;
-    sp.branches = static_cast<int>(node.dirs.size());
-    sp.in_singular_set = node.in_set;
-    sp.manifold = manifold;
-    result_.singular_points.push_back(sp);
+    tracer::choose_set_walks(node, known_set >= 0, options_, [&](const JointVector& p, double e) {
+      return distance_to_traced(p, e);
+    });
+    result_.singular_points.push_back(tracer::singular_point_of(node, probe.rank_deficiency));
     const int index = graph_.add_node(std::move(node));
     tracer::Node<N>& added = graph_.node(index);
     for (std::size_t c = 0; c < added.dirs.size(); ++c)
       queue.push({index, static_cast<int>(c)}, added.singular_set[c]);
-    cover_probe_legs(added);
+    tracer::cover_probe_legs(added, limits_, result_.sets);
     return index;
   }
 
@@ -335,83 +301,22 @@ class ManifoldTracer {
          tracer::exact_circles<T, N>(*model_, corrector_.data(), scale_)) {
       tracer::add_exact_circle<N>(c, q, limits_, result_.sets);
       traced_.begin_branch();
-      for (int k = 0; k <= 64; ++k) {
-        JointVector p = q;
-        const double t = -kPi + kTwoPi * k / 64;
-        p[c.i] += t;
-        if (c.j >= 0) p[c.j] += c.sign * t;
-        if (limits_.inside(p)) traced_.add(p);
-      }
+      for (const JointVector& p : tracer::exact_circle_points<N>(c, q, limits_)) traced_.add(p);
     }
   }
 
-  // The arm's size, the scale of the coaxiality tests: the sum of its lengths and offsets and
-  // of the base and tool offsets (at least 1).
-  static double arm_scale(const Model<N>& model) {
-    double s = model.base().translation().norm() + model.tool().translation().norm();
-    for (int i = 0; i < model.dof(); ++i) s += std::abs(model.a()[i]) + std::abs(model.d()[i]);
-    return std::max(s, 1.0);
-  }
-
-  // The probes stand at distance ρ from the point: cover that short leg too, up to a limit it
-  // crosses (linearly: ρ is small); a branch that starts outside the limits is not traced.
-  void cover_probe_legs(tracer::Node<N>& node) {
-    const JointVector& p = node.theta;
-    for (std::size_t c = 0; c < node.dirs.size(); ++c) {
-      const JointVector leg = node.starts[c] - p;
-      const double t = limits_.inside(p) ? limits_.fraction_inside(p, leg) : 0.0;
-      if (t < 1) node.visited[c] = true;
-      for (int i = 0; i < n_; ++i) result_.sets[i].add_step(p[i], p[i] + t * leg[i]);
-    }
-  }
-
-  // The index of a known node in a singular set that q is joined to inside that set, or -1.
   int singular_set_of(const JointVector& q) {
-    for (int k = 0; k < graph_.node_count(); ++k)
-      if (graph_.node(k).in_set &&
-          tracer::joined_in_singular_set(corrector_, q, graph_.node(k).theta, options_.step_max))
-        return k;
-    return -1;
+    return tracer::singular_set_of(corrector_, graph_, q, options_.step_max);
   }
 
-  // Straight walk inside a positive-dimensional singular set from `from` through q, bounded in
-  // length.
-  void walk_singular_set(const JointVector& from, JointVector q, int manifold) {
+  // A straight walk through a singular set (tracer/singular_set_walk.hpp), a branch of its own.
+  void walk_set(const JointVector& from, const JointVector& q, int manifold) {
     const int branch = result_.branches++;
     traced_.begin_branch();
-    keep_sample(from, manifold, branch, 0, kInf);
-    tracer::BranchCoverage<N> cov(from);
-    JointVector t = (q - from).normalized();
-    double s = (q - from).norm();
-    cov.step(from, q, s);
-    keep_sample(q, manifold, branch, s, kInf);
-    const double gamma = options_.step_max;
-    for (int k = 0; s < options_.singular_set_length && result_.steps < options_.max_steps; ++k) {
-      if (k % 16 == 15 && moved_joints_full(t, cov)) break;
-      JointVector next = q + gamma * t;
-      if (!corrector_.correct(next, gamma)) break;
-      const bool cut = tracer::cut_at_limit(corrector_, limits_, options_.step_min, q, next);
-      const JointVector d = next - q;
-      const double ds = d.norm();
-      if (!cut && (ds < 0.25 * gamma || d.dot(t) < 0.5 * ds)) break;
-      ++result_.steps;
-      cov.step(q, next, ds);
-      s += ds;
-      keep_sample(next, manifold, branch, s, corrector_.condition());
-      if (cut) break;
-      t = d / ds;
-      q = next;
-    }
-    cov.add_to(result_.sets);
-  }
-
-  // Nothing is left for a walk along t to learn once every joint it moves is full.
-  bool moved_joints_full(const JointVector& t, const tracer::BranchCoverage<N>& cov) const {
-    for (int i = 0; i < n_; ++i)
-      if (std::abs(t[i]) > 1e-3 &&
-          !(cov.hi()[i] - cov.lo()[i] >= kTwoPi || result_.sets[i].is_full()))
-        return false;
-    return true;
+    tracer::walk_singular_set(corrector_, limits_, options_, from, q, result_,
+                              [&](const JointVector& p, double s, double cond) {
+                                keep_sample(p, manifold, branch, s, cond);
+                              });
   }
 
   TraceOptions options_;

@@ -20,14 +20,18 @@
 #include <utility>
 #include <vector>
 
+#include "ftk/kinematics/data.hpp"
+#include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/math.hpp"
 #include "ftk/measure/arc_set.hpp"
+#include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/locked/locked_ik.hpp"
 #include "ftk/measure/locked/locked_joint_result.hpp"
 #include "ftk/measure/locked/seeds.hpp"
 #include "ftk/measure/locked/sweep_grid.hpp"
+#include "ftk/measure/tracer/exact_circles.hpp"
 #include "ftk/random.hpp"
 
 namespace ftk::locked {
@@ -53,6 +57,22 @@ class LockedJointSweep {
   }
 
   bool has_seeds() const { return !seeds_.empty(); }
+
+  /// The circles through the seeds that the axes' geometry makes exact (a coaxial pair, or for
+  /// position tasks an axis through the tool point; tracer/exact_circles.hpp): joint i locked
+  /// anywhere on one, the arm still reaches x_d. They are added whole (within the limits), in
+  /// closed form: where the reduced arm is singular along them, continuation in φ converges
+  /// only linearly and a sweep of a full circle ends a grid step or two short.
+  void add_exact_circles(const Model<N>& model) {
+    Data<N> data(model);
+    const JointLimits limits(model, opt_.limits);
+    const double scale = tracer::arm_scale(model);
+    for (const JointVector& seed : seeds_) {
+      compute_kinematics(model, data, seed);
+      for (const tracer::ExactCircle& c : tracer::exact_circles<T, N>(model, data, scale))
+        tracer::add_exact_circle<N>(c, seed, limits, result_.sets);
+    }
+  }
 
   /// A_i from every seed: the seed's angle, then continuation both ways from it.
   void sweep_joint(int i) {

@@ -118,6 +118,31 @@ BranchProbe<N> probe_branches(Corrector<T, N>& corrector,
   return probe;
 }
 
+/// Whether no step of eq. 6 leaves a nearly singular start q either way. IK converges to a
+/// degenerate singular solution (one where the task error grows with the third or higher power
+/// of the distance) only to a few 1e-7 of σ_m/σ_1, above the singular tolerance, and there the
+/// null vector is no tangent: such a start is a singular point, whose probes find the
+/// branches, or none when the manifold is that one point. The corrector's SVD must be at q on
+/// entry and is left there.
+template <Task T, int N>
+bool cannot_step(Corrector<T, N>& corrector, const Eigen::Matrix<double, N, 1>& q,
+                 const TraceOptions& options) {
+  using JointVector = Eigen::Matrix<double, N, 1>;
+  if (!(corrector.sigma_ratio() < options.watch_ratio)) return false;
+  const JointVector v = corrector.svd().null_vector(0);
+  const double cos_turn = std::cos(deg_to_rad(options.max_turn_deg));
+  bool stepped = false;
+  for (const double sign : {1.0, -1.0}) {
+    double gamma = options.step_initial;
+    JointVector next, tangent;
+    stepped = corrector.predict_correct(q, JointVector(sign * v), gamma, options.step_min, cos_turn,
+                                        next, tangent);
+    corrector.evaluate(q);
+    if (stepped) break;
+  }
+  return !stepped;
+}
+
 /// Whether q0 is joined to `target` inside a singular set: walking straight towards it in
 /// steps of at most step_max, each corrected onto f(θ) = x_d, stays singular and keeps closing
 /// in until within 1e-4.

@@ -29,6 +29,8 @@ class Corrector {
   static constexpr int m = TaskTraits<T>::m;
   /// σ_m/σ_1 below which a point counts as inside a positive-dimensional singular set.
   static constexpr double kSetRatio = 1e-5;
+  /// Further rounds of Newton iterations that correct_in_set() may take.
+  static constexpr int kFoldRounds = 9;
   using JointVector = Eigen::Matrix<double, N, 1>;
 
   Corrector(const Model<N>& model, const TraceOptions& options)
@@ -71,6 +73,24 @@ class Corrector {
     }
     if (svd) svd_.compute(data_);
     return converged;
+  }
+
+  /// correct() where the solutions may be folds of a singular set: where J has lost rank along
+  /// the whole manifold (a location at the edge of what some joint can reach, everywhere on
+  /// it), Newton with J⁺ converges only linearly, halving the error per iteration at best, and
+  /// 12 iterations end short. It continues for up to kFoldRounds more rounds while each round at
+  /// least halves the task error, and accepts an error within `fold_tolerance` where the point
+  /// lies in a singular set. Leaves the kinematics and the SVD at the result.
+  bool correct_in_set(JointVector& q, double max_step, double fold_tolerance) {
+    if (correct(q, max_step)) return true;
+    double before = task_distance<T>(x_d_, data_.tool);
+    for (int round = 0; round < kFoldRounds; ++round) {
+      if (correct(q, max_step)) return true;
+      const double now = task_distance<T>(x_d_, data_.tool);
+      if (!(now < 0.5 * before)) break;
+      before = now;
+    }
+    return task_distance<T>(x_d_, data_.tool) <= fold_tolerance && sigma_ratio() < kSetRatio;
   }
 
   /// One step of eq. 6 from q along the unit tangent t, with γ halved until it is accepted (or

@@ -35,6 +35,15 @@ struct ExactCircle {
   int sign = -1;  ///< −1: the axes point the same way, +1: opposite ways
 };
 
+/// The arm's size, the scale of the coaxiality tests: the sum of its lengths and offsets and of
+/// the base and tool offsets (at least 1).
+template <int N>
+double arm_scale(const Model<N>& model) {
+  double s = model.base().translation().norm() + model.tool().translation().norm();
+  for (int i = 0; i < model.dof(); ++i) s += std::abs(model.a()[i]) + std::abs(model.d()[i]);
+  return std::max(s, 1.0);
+}
+
 /// The exact circles through the configuration the kinematics in `data` were computed at.
 /// Axes count as coaxial (or parallel, or through the point) to `tolerance` in direction and
 /// distance, relative to the arm's size `scale`.
@@ -88,6 +97,23 @@ void add_exact_circle(const ExactCircle& c, const Eigen::Matrix<double, N, 1>& q
   if (!(hi >= lo)) return;
   sets[c.i].add_interval(q[c.i] + lo, q[c.i] + hi);
   if (c.j >= 0) sets[c.j].add_interval(q[c.j] + c.sign * lo, q[c.j] + c.sign * hi);
+}
+
+/// 65 points of circle c through q, evenly spaced, those inside the limits: the polyline the
+/// tracer keeps, so that a later start on the circle is known as traced.
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> exact_circle_points(const ExactCircle& c,
+                                                             const Eigen::Matrix<double, N, 1>& q,
+                                                             const JointLimits& limits) {
+  std::vector<Eigen::Matrix<double, N, 1>> points;
+  for (int k = 0; k <= 64; ++k) {
+    Eigen::Matrix<double, N, 1> p = q;
+    const double t = -kPi + kTwoPi * k / 64;
+    p[c.i] += t;
+    if (c.j >= 0) p[c.j] += c.sign * t;
+    if (limits.inside(p)) points.push_back(p);
+  }
+  return points;
 }
 
 }  // namespace ftk::tracer

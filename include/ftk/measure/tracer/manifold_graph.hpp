@@ -9,10 +9,15 @@
 #include <cmath>
 #include <cstddef>
 #include <deque>
+#include <utility>
 #include <vector>
 
 #include "ftk/math.hpp"
+#include "ftk/measure/arc_set.hpp"
+#include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/tracer/branch_probe.hpp"
 #include "ftk/measure/tracer/torus.hpp"
+#include "ftk/measure/tracer/trace_result.hpp"
 
 namespace ftk::tracer {
 
@@ -27,6 +32,47 @@ struct Node {
   bool in_set = false;                    ///< lies in a positive-dimensional singular set
   int manifold = 0;
 };
+
+/// The node of singular point s_point on `manifold` with the branches that `probe` found, none
+/// visited yet.
+template <int N>
+Node<N> node_of_probe(const Eigen::Matrix<double, N, 1>& s_point, BranchProbe<N>& probe,
+                      int manifold) {
+  Node<N> node;
+  node.theta = s_point;
+  node.dirs = std::move(probe.dirs);
+  node.starts = std::move(probe.starts);
+  node.singular_set = std::move(probe.singular_set);
+  node.visited.assign(node.dirs.size(), false);
+  node.manifold = manifold;
+  for (const bool singular : node.singular_set) node.in_set = node.in_set || singular;
+  return node;
+}
+
+/// What the tracer reports of a node (rank_deficiency: of J at it).
+template <int N>
+SingularPoint singular_point_of(const Node<N>& node, int rank_deficiency) {
+  SingularPoint sp;
+  sp.theta = node.theta;
+  sp.rank_deficiency = rank_deficiency;
+  sp.branches = static_cast<int>(node.dirs.size());
+  sp.in_singular_set = node.in_set;
+  sp.manifold = node.manifold;
+  return sp;
+}
+
+/// The probes stand at distance ρ from the point: covers that short leg too, up to a limit it
+/// crosses (linearly: ρ is small); a branch that starts outside the limits is not traced.
+template <int N>
+void cover_probe_legs(Node<N>& node, const JointLimits& limits, std::vector<ArcSet>& sets) {
+  const Eigen::Matrix<double, N, 1>& p = node.theta;
+  for (std::size_t c = 0; c < node.dirs.size(); ++c) {
+    const Eigen::Matrix<double, N, 1> leg = node.starts[c] - p;
+    const double t = limits.inside(p) ? limits.fraction_inside(p, leg) : 0.0;
+    if (t < 1) node.visited[c] = true;
+    for (int i = 0; i < p.size(); ++i) sets[i].add_step(p[i], p[i] + t * leg[i]);
+  }
+}
 
 /// A branch of a node still to trace.
 struct Job {

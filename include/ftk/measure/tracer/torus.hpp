@@ -26,4 +26,15 @@ double distance_to_segment(const Eigen::Matrix<double, N, 1>& pa,
   return (pa - t * ab).norm();
 }
 
+/// Whether the step q → next passes `start`, once the path has been further than `away` from it
+/// (far: that distance so far, updated): a branch from a regular start closes on it.
+template <int N>
+bool closes_on(const Eigen::Matrix<double, N, 1>& start, const Eigen::Matrix<double, N, 1>& q,
+               const Eigen::Matrix<double, N, 1>& next, double ds, double away, double& far) {
+  far = std::max(far, wrapped<N>(next - start).norm());
+  return far > away &&
+         distance_to_segment<N>(wrapped<N>(start - q), Eigen::Matrix<double, N, 1>(next - q)) <
+             std::max(1e-5, 0.3 * ds);
+}
+
 }  // namespace ftk::tracer

@@ -18,6 +18,8 @@ struct TraceOptions {
   int corrector_iterations = 12;
   double max_turn_deg = 20;          ///< largest accepted turn of the tangent per step
   double singular_tolerance = 1e-9;  ///< σ_m/σ_1 at which a point counts as singular
+  double fold_tolerance = 1e-9;      ///< task_distance accepted inside a singular set, where
+                                     ///< Newton converges only linearly (a fold)
   double watch_ratio = 0.08;         ///< σ_m/σ_1 below which the tracer looks for a zero
   double probe_radius = 0.01;        ///< radius of the branch probes around a singular point
   double max_branch_length = 60;     ///< [rad]; a longer branch is cut (incomplete)
