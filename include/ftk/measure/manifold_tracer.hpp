@@ -6,13 +6,16 @@
 //      (tracer/corrector.hpp): θ ← θ + γ·v̂, then Newton with J⁺ back onto f(θ) = x_d.
 //   2. A branch ends where it closes on its start, at a joint limit (tracer/limit_cut.hpp), at
 //      a budget, or at a singular point: where σ_m heads for zero the tracer locates the point
-//      by Newton along the curve (tracer/branch_probe.hpp).
+//      by Newton along the curve (tracer/branch_probe.hpp). Where no step is accepted, or the
+//      steps crawl, near a point of small σ_m (a degenerate singular point) that point counts as
+//      singular too.
 //   3. At a singular point, probe the null space for the branches that leave it and queue them
 //      (tracer/branch_probe.hpp, tracer/manifold_graph.hpp); a branch that arrives at a known
 //      point joins its manifold to that point's.
 //   4. Trace the queued branches, those of singular points first; walk the directions that lie
 //      in a positive-dimensional singular set (the PA-10's torus) last, in straight lines of
-//      bounded length, without branching.
+//      bounded length, without branching (tracer/singular_set_walk.hpp). The circles that the
+//      axes make exact (tracer/exact_circles.hpp) are added whole at starts and singular points.
 // Along every branch each joint's unwrapped angle sweeps [min, max], which is added to A_i
 // (tracer/coverage.hpp); every sample is kept (tracer/traced_record.hpp), so that a later start
 // on a manifold already traced is recognised by its distance to the traced segments.
