@@ -20,7 +20,12 @@ namespace {
 
 constexpr double kAgree = 0.05;  // rad per joint (issue 10's criterion)
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's spelling
+#define FTK_STRUCTURED_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(FTK_STRUCTURED_UNDER_ASAN)
 constexpr std::uint64_t kCampaignCases = 12;
 #else
 constexpr std::uint64_t kCampaignCases = 60;
