@@ -6,13 +6,16 @@
 //      (tracer/corrector.hpp): θ ← θ + γ·v̂, then Newton with J⁺ back onto f(θ) = x_d.
 //   2. A branch ends where it closes on its start, at a joint limit (tracer/limit_cut.hpp), at
 //      a budget, or at a singular point: where σ_m heads for zero the tracer locates the point
-//      by Newton along the curve (tracer/branch_probe.hpp).
+//      by Newton along the curve (tracer/branch_probe.hpp). Where no step is accepted, or the
+//      steps crawl, near a point of small σ_m (a degenerate singular point) that point counts as
+//      singular too.
 //   3. At a singular point, probe the null space for the branches that leave it and queue them
 //      (tracer/branch_probe.hpp, tracer/manifold_graph.hpp); a branch that arrives at a known
 //      point joins its manifold to that point's.
 //   4. Trace the queued branches, those of singular points first; walk the directions that lie
 //      in a positive-dimensional singular set (the PA-10's torus) last, in straight lines of
-//      bounded length, without branching.
+//      bounded length, without branching (tracer/singular_set_walk.hpp). The circles that the
+//      axes make exact (tracer/exact_circles.hpp) are added whole at starts and singular points.
 // Along every branch each joint's unwrapped angle sweeps [min, max], which is added to A_i
 // (tracer/coverage.hpp); every sample is kept (tracer/traced_record.hpp), so that a later start
 // on a manifold already traced is recognised by its distance to the traced segments.
@@ -35,8 +38,10 @@
 #include "ftk/measure/tracer/branch_probe.hpp"
 #include "ftk/measure/tracer/corrector.hpp"
 #include "ftk/measure/tracer/coverage.hpp"
+#include "ftk/measure/tracer/exact_circles.hpp"
 #include "ftk/measure/tracer/limit_cut.hpp"
 #include "ftk/measure/tracer/manifold_graph.hpp"
+#include "ftk/measure/tracer/singular_set_walk.hpp"
 #include "ftk/measure/tracer/torus.hpp"
 #include "ftk/measure/tracer/trace_result.hpp"
 #include "ftk/measure/tracer/traced_record.hpp"
@@ -54,6 +59,8 @@ class ManifoldTracer {
       : options_(options),
         limits_(model, options.limits),
         corrector_(model, options),
+        model_(&model),
+        scale_(tracer::arm_scale(model)),
         n_(model.dof()) {
     if (n_ != m + 1)
       throw InvalidArgument("ManifoldTracer: redundancy 1 needs n = m + 1 joints (n = " +
@@ -88,8 +95,10 @@ class ManifoldTracer {
     if (corrector_.sigma_ratio() < Corrector::kSetRatio && singular_set_of(q) >= 0) return false;
     const int manifold = graph_.add_manifold();
     result_.manifolds = graph_.count_manifolds();
+    add_exact_circles(q);
     tracer::BranchQueue queue;
-    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100) {
+    if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100 ||
+        tracer::cannot_step(corrector_, q, options_)) {
       add_node(q, manifold, queue);  // a singular start: the manifold begins with its branches
     } else {
       const JointVector v = corrector_.svd().null_vector(0);
@@ -106,7 +115,7 @@ class ManifoldTracer {
       if (node.visited[job.dir]) continue;
       node.visited[job.dir] = true;
       if (node.singular_set[job.dir])
-        walk_singular_set(node.theta, node.starts[job.dir], manifold);
+        walk_set(node.theta, node.starts[job.dir], manifold);
       else
         trace_branch(node.starts[job.dir], node.dirs[job.dir], manifold, job.node, queue, false);
     }
@@ -118,6 +127,8 @@ class ManifoldTracer {
 
  private:
   using Corrector = tracer::Corrector<T, N>;
+  /// Consecutive crawling steps after which a branch ends at a stuck point.
+  static constexpr int kCrawlSteps = 64;
 
   // The branch being traced.
   struct Walk {
@@ -167,6 +178,7 @@ class ManifoldTracer {
     keep_sample(q, manifold, branch, 0, w.cond);
     const double cos_turn = std::cos(deg_to_rad(options_.max_turn_deg));
     double far = 0;  // the furthest the branch has been from its start
+    int crawl = 0;   // consecutive steps shorter than 1e-3·step_max
     bool closed = false;
     while (true) {
       if (w.s > options_.max_branch_length || result_.steps >= options_.max_steps ||
@@ -177,7 +189,7 @@ class ManifoldTracer {
       if (ends_at_singular_point(w, queue)) break;
       JointVector next, v;
       if (!corrector_.predict_correct(w.q, w.t, w.gamma, options_.step_min, cos_turn, next, v)) {
-        result_.complete = false;
+        if (!ends_at_stuck_point(w, queue)) result_.complete = false;
         break;
       }
       ++result_.steps;
@@ -189,7 +201,7 @@ class ManifoldTracer {
       w.s += ds;
       keep_sample(next, manifold, branch, w.s, cond_next);
       if (cut) break;  // the manifold ends at a joint limit
-      if (may_close && closes_on(start, w.q, next, ds, far)) {
+      if (may_close && tracer::closes_on<N>(start, w.q, next, ds, 4 * options_.step_max, far)) {
         w.cov.step(next, start, tracer::wrapped<N>(start - next).norm());
         closed = true;
         break;
@@ -198,19 +210,16 @@ class ManifoldTracer {
       w.t = v;
       w.cond = cond_next;
       if (w.gamma < options_.step_max) w.gamma = std::min(w.gamma * 1.5, options_.step_max);
+      // Steps far below step_max, one after another: the branch crawls towards a degenerate
+      // singular point that σ_m's slope does not find, and would spend the step budget there.
+      crawl = ds < 1e-3 * options_.step_max ? crawl + 1 : 0;
+      if (crawl >= kCrawlSteps) {
+        if (!ends_at_stuck_point(w, queue)) result_.complete = false;
+        break;
+      }
     }
     w.cov.add_to(result_.sets);
     return closed;
-  }
-
-  // Whether the step q → next passes the start of its branch, once the branch has been further
-  // than 4·step_max from it (far: that distance so far, updated).
-  bool closes_on(const JointVector& start, const JointVector& q, const JointVector& next, double ds,
-                 double& far) const {
-    far = std::max(far, tracer::wrapped<N>(next - start).norm());
-    return far > 4 * options_.step_max &&
-           tracer::distance_to_segment<N>(tracer::wrapped<N>(start - q), JointVector(next - q)) <
-               std::max(1e-5, 0.3 * ds);
   }
 
   // Where σ_m heads for zero within reach: locates the singular point, ends the branch there
@@ -242,6 +251,24 @@ class ManifoldTracer {
     return false;
   }
 
+  // Where no step is accepted close to a singular point (a degenerate one, where σ_m does not
+  // vanish linearly and locate_singular cannot reach it), the branch ends there and the point
+  // counts as singular: a known node within the probe radius takes the arrival, or else the
+  // point becomes a node whose probes, at the probe radius, find the branches past it.
+  bool ends_at_stuck_point(Walk& w, tracer::BranchQueue& queue) {
+    corrector_.evaluate(w.q);
+    if (!(corrector_.sigma_ratio() < options_.watch_ratio)) return false;
+    for (int k = 0; k < graph_.node_count(); ++k)
+      if (tracer::wrapped<N>(graph_.node(k).theta - w.q).norm() < options_.probe_radius) {
+        graph_.join(w.manifold, graph_.node(k).manifold);
+        graph_.mark_arrival(k, w.t);
+        return true;
+      }
+    const int node = add_node(w.q, w.manifold, queue);
+    graph_.mark_arrival(node, w.t);
+    return node >= 0;
+  }
+
   // Registers the singular point s_point of `manifold`, probes its branches and queues them;
   // returns its index. A point known already joins its manifold to `manifold` instead.
   int add_node(const JointVector& s_point, int manifold, tracer::BranchQueue& queue) {
@@ -254,105 +281,59 @@ class ManifoldTracer {
       result_.complete = false;
       return -1;
     }
+    add_exact_circles(s_point);
     tracer::BranchProbe<N> probe =
         tracer::probe_branches(corrector_, s_point, options_.probe_radius,
                                0x5eed + static_cast<std::uint64_t>(graph_.node_count()));
-    tracer::Node<N> node;
-    node.theta = s_point;
-    node.dirs = std::move(probe.dirs);
-    node.starts = std::move(probe.starts);
-    node.singular_set = std::move(probe.singular_set);
-    node.visited.assign(node.dirs.size(), false);
-    node.manifold = manifold;
-    for (const bool singular : node.singular_set) node.in_set = node.in_set || singular;
-    // A singular set already walked from another of its points is not walked again.
+    tracer::Node<N> node = tracer::node_of_probe(s_point, probe, manifold);
+    // A singular set already walked from another of its points is walked again only along
+    // directions that leave what was traced (tracer/singular_set_walk.hpp).
     const int known_set = node.in_set ? singular_set_of(s_point) : -1;
     if (known_set >= 0) graph_.join(manifold, graph_.node(known_set).manifold);
-    int walks = 0;
-    for (std::size_t c = 0; c < node.dirs.size(); ++c) {
-      if (!node.singular_set[c]) continue;
-      // Bound the work inside a singular set: a few spread-out directions only.
-      if (known_set >= 0 || walks++ >= options_.max_singular_set_walks) node.visited[c] = true;
-    }
-    SingularPoint sp;
-    sp.theta = s_point;
-    sp.rank_deficiency = probe.rank_deficiency;
-    sp.branches = static_cast<int>(node.dirs.size());
-    sp.in_singular_set = node.in_set;
-    sp.manifold = manifold;
-    result_.singular_points.push_back(sp);
+    tracer::choose_set_walks(node, known_set >= 0, options_, [&](const JointVector& p, double e) {
+      return distance_to_traced(p, e);
+    });
+    result_.singular_points.push_back(tracer::singular_point_of(node, probe.rank_deficiency));
     const int index = graph_.add_node(std::move(node));
     tracer::Node<N>& added = graph_.node(index);
     for (std::size_t c = 0; c < added.dirs.size(); ++c)
       queue.push({index, static_cast<int>(c)}, added.singular_set[c]);
-    cover_probe_legs(added);
+    tracer::cover_probe_legs(added, limits_, result_.sets);
     return index;
   }
 
-  // The probes stand at distance ρ from the point: cover that short leg too, up to a limit it
-  // crosses (linearly: ρ is small); a branch that starts outside the limits is not traced.
-  void cover_probe_legs(tracer::Node<N>& node) {
-    const JointVector& p = node.theta;
-    for (std::size_t c = 0; c < node.dirs.size(); ++c) {
-      const JointVector leg = node.starts[c] - p;
-      const double t = limits_.inside(p) ? limits_.fraction_inside(p, leg) : 0.0;
-      if (t < 1) node.visited[c] = true;
-      for (int i = 0; i < n_; ++i) result_.sets[i].add_step(p[i], p[i] + t * leg[i]);
+  // The circles through q that the axes' geometry makes exact (tracer/exact_circles.hpp): added
+  // whole (within the limits), and kept as traced polylines so that a start on one is known.
+  // Leaves the corrector's kinematics and SVD at q.
+  void add_exact_circles(const JointVector& q) {
+    corrector_.evaluate(q);
+    for (const tracer::ExactCircle& c :
+         tracer::exact_circles<T, N>(*model_, corrector_.data(), scale_)) {
+      tracer::add_exact_circle<N>(c, q, limits_, result_.sets);
+      traced_.begin_branch();
+      for (const JointVector& p : tracer::exact_circle_points<N>(c, q, limits_)) traced_.add(p);
     }
   }
 
-  // The index of a known node in a singular set that q is joined to inside that set, or -1.
   int singular_set_of(const JointVector& q) {
-    for (int k = 0; k < graph_.node_count(); ++k)
-      if (graph_.node(k).in_set &&
-          tracer::joined_in_singular_set(corrector_, q, graph_.node(k).theta, options_.step_max))
-        return k;
-    return -1;
+    return tracer::singular_set_of(corrector_, graph_, q, options_.step_max);
   }
 
-  // Straight walk inside a positive-dimensional singular set from `from` through q, bounded in
-  // length.
-  void walk_singular_set(const JointVector& from, JointVector q, int manifold) {
+  // A straight walk through a singular set (tracer/singular_set_walk.hpp), a branch of its own.
+  void walk_set(const JointVector& from, const JointVector& q, int manifold) {
     const int branch = result_.branches++;
     traced_.begin_branch();
-    keep_sample(from, manifold, branch, 0, kInf);
-    tracer::BranchCoverage<N> cov(from);
-    JointVector t = (q - from).normalized();
-    double s = (q - from).norm();
-    cov.step(from, q, s);
-    keep_sample(q, manifold, branch, s, kInf);
-    const double gamma = options_.step_max;
-    for (int k = 0; s < options_.singular_set_length && result_.steps < options_.max_steps; ++k) {
-      if (k % 16 == 15 && moved_joints_full(t, cov)) break;
-      JointVector next = q + gamma * t;
-      if (!corrector_.correct(next, gamma)) break;
-      const bool cut = tracer::cut_at_limit(corrector_, limits_, options_.step_min, q, next);
-      const JointVector d = next - q;
-      const double ds = d.norm();
-      if (!cut && (ds < 0.25 * gamma || d.dot(t) < 0.5 * ds)) break;
-      ++result_.steps;
-      cov.step(q, next, ds);
-      s += ds;
-      keep_sample(next, manifold, branch, s, corrector_.condition());
-      if (cut) break;
-      t = d / ds;
-      q = next;
-    }
-    cov.add_to(result_.sets);
-  }
-
-  // Nothing is left for a walk along t to learn once every joint it moves is full.
-  bool moved_joints_full(const JointVector& t, const tracer::BranchCoverage<N>& cov) const {
-    for (int i = 0; i < n_; ++i)
-      if (std::abs(t[i]) > 1e-3 &&
-          !(cov.hi()[i] - cov.lo()[i] >= kTwoPi || result_.sets[i].is_full()))
-        return false;
-    return true;
+    tracer::walk_singular_set(corrector_, limits_, options_, from, q, result_,
+                              [&](const JointVector& p, double s, double cond) {
+                                keep_sample(p, manifold, branch, s, cond);
+                              });
   }
 
   TraceOptions options_;
   JointLimits limits_;
   Corrector corrector_;
+  const Model<N>* model_;
+  double scale_;
   int n_;
   TraceResult result_;
   tracer::TracedRecord<N> traced_;
