@@ -116,6 +116,9 @@ inline const std::atomic<bool>& install_stop_handler(const char* tool) {
 /// True once SIGINT or SIGTERM arrived (install_stop_handler).
 inline bool stop_requested() { return detail::g_stop.load(); }
 
+/// The exit code of a run that wrote its results: 5 when a signal cut it short, else 0.
+inline int finished_exit_code() { return stop_requested() ? kExitInterrupted : kExitOk; }
+
 /// The folder of the running executable: /proc/self/exe where there is one, else argv[0].
 inline std::filesystem::path executable_dir(const char* argv0) {
   namespace fs = std::filesystem;

@@ -229,18 +229,18 @@ int run(const Cli& cli, const char* argv0) {
   if (result.size && !cli.trace_path.empty())
     ftk::app::write_output(cli.trace_path, format_trace(result.size->traced, result.dof));
   ftk::app::write_output("", ftk::app::format_csv({row}));
-  return ftk::app::stop_requested() ? ftk::app::kExitInterrupted : ftk::app::kExitOk;
+  return ftk::app::finished_exit_code();
 }
+
+constexpr char kAbout[] =
+    "Measures a robot given as a DH CSV file or a URDF chain at one configuration and prints\n"
+    "one CSV row: dof,task,x,y,z,qw,qx,qy,qz,sigma_1,...,sigma_k (tool position [m], tool\n"
+    "orientation as a unit quaternion with qw >= 0, singular values of the task Jacobian,\n"
+    "descending, k = min(m, dof)), then the size of its self-motion manifolds. Numbers have\n"
+    "round-trip precision.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ftk::app::tool_main<Cli>(
-      "ftk_analyze",
-      "Measures a robot given as a DH CSV file or a URDF chain at one configuration and prints\n"
-      "one CSV row: dof,task,x,y,z,qw,qx,qy,qz,sigma_1,...,sigma_k (tool position [m], tool\n"
-      "orientation as a unit quaternion with qw >= 0, singular values of the task Jacobian,\n"
-      "descending, k = min(m, dof)), then the size of its self-motion manifolds. Numbers have\n"
-      "round-trip precision.",
-      argc, argv, [](const Cli& cli, const char* argv0) { return run(cli, argv0); });
+  return ftk::app::tool_main<Cli>("ftk_analyze", kAbout, argc, argv, run);
 }

@@ -269,17 +269,17 @@ int run(const Cli& cli, const char* argv0) {
     rows.push_back(design_row(static_cast<int>(k), designs[k], table.dof(), cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   ftk::app::write_output(cli.out_path, ftk::app::format_csv(rows));
-  return ftk::app::stop_requested() ? ftk::app::kExitInterrupted : ftk::app::kExitOk;
+  return ftk::app::finished_exit_code();
 }
+
+constexpr char kAbout[] =
+    "Designs optimally fault-tolerant variants of a baseline arm: drives it to a singular\n"
+    "configuration, measures the size of the self-motion manifolds there and changes the DH\n"
+    "parameters a, d, alpha until every joint's range spans 2*pi (size n*2*pi). Writes one CSV\n"
+    "row per design.";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return ftk::app::tool_main<Cli>(
-      "ftk_design",
-      "Designs optimally fault-tolerant variants of a baseline arm: drives it to a singular\n"
-      "configuration, measures the size of the self-motion manifolds there and changes the DH\n"
-      "parameters a, d, alpha until every joint's range spans 2*pi (size n*2*pi). Writes one CSV\n"
-      "row per design.",
-      argc, argv, [](const Cli& cli, const char* argv0) { return run(cli, argv0); });
+  return ftk::app::tool_main<Cli>("ftk_design", kAbout, argc, argv, run);
 }

@@ -18,13 +18,7 @@
 #include "support/baselines.hpp"
 
 namespace ftk {
-namespace {
-
-using ftk_test::Vec;
-
-using ftk_test::baseline;
-
-using ftk_test::tool_pose;
+namespace ftk_test {
 
 void expect_clean(const Eq7Result& r, int n) {
   ASSERT_EQ(r.ranges.size(), n);
@@ -246,5 +240,5 @@ TEST(Eq7Result, ZeroLengthLinksDoNotHang) {
   EXPECT_EQ(a.status, RangeEstimateStatus::no_start);
 }
 
-}  // namespace
+}  // namespace ftk_test
 }  // namespace ftk

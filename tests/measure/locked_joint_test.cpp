@@ -12,26 +12,10 @@
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "support/baselines.hpp"
+#include "support/sample_arms.hpp"
 
 namespace ftk {
-namespace {
-
-using ftk_test::Vec;
-
-using ftk_test::baseline;
-
-using ftk_test::tool_pose;
-
-/// A planar chain: DH alpha = 0, a = l_i, d = 0 (every joint axis along z).
-DhTable planar_chain(const std::vector<double>& l) {
-  DhTable t;
-  for (double li : l) {
-    DhRow r;
-    r.a = li;
-    t.rows.push_back(r);
-  }
-  return t;
-}
+namespace ftk_test {
 
 Eigen::Isometry3d planar_point(double x, double y) {
   Eigen::Isometry3d x_d = Eigen::Isometry3d::Identity();
@@ -103,7 +87,7 @@ TEST(LockedJointPlanar, ThreeLinkAnnulusMatchesTriangleInequality) {
   // Both annulus bounds are active: joint 1 has two arcs, ψ ± [acos c_hi, acos c_lo].
   ASSERT_GT(c.c1_lo(), -1);
   ASSERT_LT(c.c1_hi(), 1);
-  const Model<3> model(planar_chain({c.l1, c.l2, c.l3}));
+  const Model<3> model(planar_arm({c.l1, c.l2, c.l3}));
   const Eigen::Isometry3d x_d = planar_point(c.r * std::cos(c.psi), c.r * std::sin(c.psi));
   const double u = 0.5 * (std::acos(c.c1_lo()) + std::acos(c.c1_hi()));
   const Vec<3> seed = c.solution(u, +1);
@@ -140,7 +124,7 @@ TEST(LockedJointPlanar, OuterBoundOnlyAndCoarseGrid) {
   // 2·acos(c_lo). A 5° grid gives the same ranges thanks to the boundary bisection.
   const PlanarCase c{1.0, 1.0, 1.0, 1.5, -2.0};
   ASSERT_GE(c.c1_hi(), 1);
-  const Model<3> model(planar_chain({c.l1, c.l2, c.l3}));
+  const Model<3> model(planar_arm({c.l1, c.l2, c.l3}));
   const Eigen::Isometry3d x_d = planar_point(c.r * std::cos(c.psi), c.r * std::sin(c.psi));
   const Vec<3> seed = c.solution(0.3, -1);
   LockedJointOptions options;
@@ -155,7 +139,7 @@ TEST(LockedJointPlanar, OuterBoundOnlyAndCoarseGrid) {
 TEST(LockedJointPlanar, EqualLinksReachingTheBase) {
   // Three unit links closing on the base point form an equilateral triangle: joints 2 and 3
   // are fixed at ±120° (a set of two points, measure 0), joint 1 turns freely.
-  const Model<3> model(planar_chain({1, 1, 1}));
+  const Model<3> model(planar_arm({1, 1, 1}));
   const Eigen::Isometry3d x_d = planar_point(0, 0);
   const double t = 2 * kPi / 3;
   const Vec<3> up(0.3, t, t), down(-1.0, -t, -t);
@@ -180,7 +164,7 @@ TEST(LockedJointPlanar, EqualLinksReachingTheBase) {
 
 TEST(LockedJointPlanar, FixedAndDynamicSizesAgree) {
   const PlanarCase c{1.0, 0.8, 0.3, 1.2, 0.4};
-  const DhTable table = planar_chain({c.l1, c.l2, c.l3});
+  const DhTable table = planar_arm({c.l1, c.l2, c.l3});
   const Eigen::Isometry3d x_d = planar_point(c.r * std::cos(c.psi), c.r * std::sin(c.psi));
   const Vec<3> seed = c.solution(0.7, +1);
   const auto fixed = locked_joint_measure<Task::planar, 3>(Model<3>(table), x_d, {seed});
@@ -404,12 +388,12 @@ TEST(LockedJoint, BudgetAndTimeLimitStopEarlyWithALowerBound) {
 }
 
 TEST(LockedJoint, RejectsPrismaticJoints) {
-  DhTable table = planar_chain({1, 1, 1});
+  DhTable table = planar_arm({1, 1, 1});
   table.rows[1].type = JointType::prismatic;
   const Model<3> model(table);
   EXPECT_THROW((locked_joint_measure<Task::planar, 3>(model, planar_point(1, 0), {})),
                InvalidArgument);
 }
 
-}  // namespace
+}  // namespace ftk_test
 }  // namespace ftk

@@ -10,20 +10,12 @@
 #include "ftk/kinematics/ik.hpp"
 #include "ftk/measure/all_manifolds.hpp"
 #include "support/baselines.hpp"
+#include "support/sample_arms.hpp"
 
-namespace {
+namespace ftk_test {
 
 using ftk::kPi;
 using ftk::kTwoPi;
-
-ftk::DhTable planar_arm(double l1, double l2, double l3) {
-  ftk::DhTable t;
-  t.rows.resize(3);
-  t.rows[0].a = l1;
-  t.rows[1].a = l2;
-  t.rows[2].a = l3;
-  return t;
-}
 
 Eigen::Isometry3d point_target(double x, double y) {
   Eigen::Isometry3d x_d = Eigen::Isometry3d::Identity();
@@ -45,7 +37,7 @@ Eigen::Vector3d planar_solution(double l1, double l2, double l3, double r, doubl
 
 ftk::TraceResult measure_planar(double l1, double l2, double l3, double r, double phi,
                                 int ik_starts) {
-  const ftk::Model<3> model(planar_arm(l1, l2, l3));
+  const ftk::Model<3> model(planar_three_link(l1, l2, l3));
   ftk::ManifoldsOptions options;
   options.ik_starts = ik_starts;
   return ftk::trace_manifolds<ftk::Task::planar, 3>(model, point_target(r, 0),
@@ -86,7 +78,7 @@ TEST(ManifoldTracer, PlanarArmJoint1RangeFollowsTheTriangleInequality) {
 TEST(ManifoldTracer, ThreeEqualLinksAtTheBaseFixJoints2And3At120Degrees) {
   // Reaching the base point with three equal links closes an equilateral triangle: θ2 and θ3
   // are ±120° on the two manifolds, θ1 turns all the way round.
-  const ftk::Model<3> model(planar_arm(1, 1, 1));
+  const ftk::Model<3> model(planar_three_link(1, 1, 1));
   const Eigen::Vector3d q(0.3, 2 * kPi / 3, 2 * kPi / 3);
   ftk::ManifoldsOptions options;
   options.ik_starts = 32;
@@ -105,7 +97,7 @@ TEST(ManifoldTracer, ThreeEqualLinksAtTheBaseFixJoints2And3At120Degrees) {
 
 TEST(ManifoldTracer, WorkspaceBoundaryGivesASinglePoint) {
   // Fully stretched: the only solution is θ = 0; the manifold is one point, the size 0.
-  const ftk::Model<3> model(planar_arm(1, 0.7, 0.4));
+  const ftk::Model<3> model(planar_three_link(1, 0.7, 0.4));
   ftk::ManifoldsOptions options;
   options.ik_starts = 8;
   const ftk::TraceResult m = ftk::trace_manifolds<ftk::Task::planar, 3>(
@@ -113,8 +105,6 @@ TEST(ManifoldTracer, WorkspaceBoundaryGivesASinglePoint) {
   EXPECT_NEAR(m.size(), 0, 1e-3);
   EXPECT_FALSE(std::isnan(m.size()));
 }
-
-using ftk_test::baseline;
 
 template <ftk::Task T, int N>
 ftk::TraceResult measure_table(const ftk::DhTable& table, int ik_starts) {
@@ -179,7 +169,7 @@ TEST(ManifoldTracer, RejectsBadStartsWithoutTracing) {
 }
 
 TEST(ManifoldTracer, ZeroLengthLinksGiveADefinedResult) {
-  ftk::DhTable t = planar_arm(1, 0, 1);  // a zero-length middle link
+  ftk::DhTable t = planar_three_link(1, 0, 1);  // a zero-length middle link
   const ftk::Model<3> model(t);
   ftk::ManifoldsOptions options;
   options.ik_starts = 8;
@@ -190,4 +180,4 @@ TEST(ManifoldTracer, ZeroLengthLinksGiveADefinedResult) {
   EXPECT_LE(m.size(), 3 * kTwoPi + 1e-12);
 }
 
-}  // namespace
+}  // namespace ftk_test

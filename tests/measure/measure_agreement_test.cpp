@@ -11,7 +11,7 @@
 #include "ftk/random.hpp"
 #include "support/baselines.hpp"
 
-namespace {
+namespace ftk_test {
 
 template <ftk::Task T, int N>
 void expect_agreement(const ftk::DhTable& table, const Eigen::Matrix<double, N, 1>& q,
@@ -26,8 +26,6 @@ void expect_agreement(const ftk::DhTable& table, const Eigen::Matrix<double, N, 
     EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << what << ", joint " << i + 1;
   EXPECT_NEAR(r.size, *r.size_locked, 0.05 * model.dof()) << what;
 }
-
-using ftk_test::baseline;
 
 TEST(MeasureAgreement, FourJointBaseline) {
   const ftk::DhTable t = baseline("4dof.csv");
@@ -60,4 +58,4 @@ TEST(MeasureAgreement, RandomSpatialPositioningArms) {
   EXPECT_GE(checked, 4);
 }
 
-}  // namespace
+}  // namespace ftk_test

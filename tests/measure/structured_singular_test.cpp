@@ -16,7 +16,7 @@
 #include "ftk/kinematics/jacobian_derivatives.hpp"
 #include "measure/structured_robots.hpp"
 
-namespace {
+namespace ftk_test {
 
 constexpr double kAgree = 0.05;  // rad per joint (issue 10's criterion)
 
@@ -190,4 +190,4 @@ TEST(StructuredSingular, SevenJointMeasuresAgree) {
   campaign<ftk::Task::pose, 7>("pose7", std::max<std::uint64_t>(1, case_count() / 10));
 }
 
-}  // namespace
+}  // namespace ftk_test
