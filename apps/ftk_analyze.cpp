@@ -198,7 +198,8 @@ void warn(const ftk::AnalyzeResult& r) {
                  "are lower bounds\n";
   else if (r.interrupted)
     std::cerr << "ftk_analyze: interrupted: --find-max stopped early; the row is the largest "
-                 "location found so far\n";
+                 "location found so far, as its search measured it (redundancy >= 2: the eq. 7 "
+                 "estimate)\n";
   if (!r.size->complete && !r.size->interrupted)
     std::cerr << "ftk_analyze: a budget cut the measure short; the size is a lower bound\n";
 }

@@ -422,7 +422,7 @@ set(_signal "${CMAKE_CURRENT_LIST_DIR}/run_signal.sh")
 # step (ftk/stop_flag.hpp), so not even an evaluation under way delays the exit.
 set(_interrupted_row "^[0-9]+,[0-9]+,coordinate,interrupted,[0-9]")
 foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
-              "int_twice;130;INT,INT;-")
+              "int_twice;130;INT,TERM;-")
   list(GET _case 0 _name)
   list(GET _case 1 _rc)
   list(GET _case 2 _signals)

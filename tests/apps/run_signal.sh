@@ -1,9 +1,11 @@
 #!/bin/sh
 # Interrupts a tool and checks how it ends (ctest runs it; POSIX sh, kill, sleep):
 #   run_signal.sh RC SIGNALS DELAY BOUND WORKDIR OUT PATTERN EXE ARGS...
-# starts EXE ARGS in WORKDIR, sends each signal of SIGNALS (comma-separated, e.g. INT or
-# INT,INT) DELAY seconds after the start and 0.5 s after one another, and expects exit code RC
-# within BOUND seconds of the last signal. With RC 5 the CSV file OUT (relative to WORKDIR;
+# starts EXE ARGS in WORKDIR, sends the signals of SIGNALS (comma-separated, e.g. INT or
+# INT,TERM) DELAY seconds after the start, one right after another (a run stops within
+# milliseconds of the first, so a later second signal would find it gone; two different
+# signals, because a second INT sent while the first is still pending merges with it), and
+# expects exit code RC within BOUND seconds of the last signal. With RC 5 the CSV file OUT (relative to WORKDIR;
 # stdout.txt is the tool's standard output) must hold a header and at least one row, every row
 # whole (as many cells as the header, a final newline), and a line of it must match PATTERN
 # (an extended regular expression, e.g. the status of the rows so far; - for none); with any
@@ -17,10 +19,7 @@ rm -f "$out"
 "$@" > stdout.txt 2> stderr.txt &
 pid=$!
 sleep "$delay"
-first=1
 for s in $(echo "$signals" | tr ',' ' '); do
-  [ "$first" = 1 ] || sleep 0.5
-  first=0
   kill -s "$s" "$pid" 2> /dev/null
 done
 # Wait for the end in tenths of a second, up to BOUND seconds.

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+#include <utility>
 
 #include "ftk/analyze.hpp"
 #include "ftk/kinematics/data.hpp"
@@ -17,18 +19,21 @@ namespace ftk::detail {
 /// The largest manifold anywhere: drive seeded random configurations to singularities, measure
 /// each location and return the best (docs/theory.md §4, 4-joint row). For redundancy ≥ 2 the
 /// cheap eq. 7 estimate screens; the caller measures the winner in full. A stop (options.stop)
-/// ends the search (a screen it cut short does not count); `interrupted` says so.
+/// ends the search (a screen it cut short does not count); `interrupted` says so, and `screen`
+/// keeps the winner's screening measure, which is then the row's (a final measure would be cut
+/// at once).
 template <Task T, int N>
 Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
                                                       const Eigen::Matrix<double, N, 1>& q,
                                                       const AnalyzeOptions& options,
-                                                      bool& interrupted) {
+                                                      bool& interrupted,
+                                                      std::optional<SizeResult>& screen) {
   const int n = model.dof();
   Random rng(Random::derive(options.seed, 0xF1));
-  SizeOptions screen = options.size;
-  screen.stop = options.stop;
-  screen.manifolds.trace.record_samples = false;
-  if (n - TaskTraits<T>::m >= 2) screen.method = SizeMethod::eq7;
+  SizeOptions screening = options.size;
+  screening.stop = options.stop;
+  screening.manifolds.trace.record_samples = false;
+  if (n - TaskTraits<T>::m >= 2) screening.method = SizeMethod::eq7;
   double best = -1;
   Eigen::Matrix<double, N, 1> best_q = q;
   for (int k = 0; k < options.find_max; ++k) {
@@ -36,11 +41,12 @@ Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
     Eigen::Matrix<double, N, 1> start = rng.configuration<N>(n);
     if (!drive_to_singularity<T, N>(model, start, options.singular).converged()) continue;
     for (int i = 0; i < n; ++i) start[i] = wrap_angle(start[i]);
-    const SizeResult r = measure_size<T, N>(model, start, screen);
+    SizeResult r = measure_size<T, N>(model, start, screening);
     if (r.interrupted) continue;  // the loop ends at its next check
     if (r.size > best) {
       best = r.size;
       best_q = start;
+      screen = std::move(r);
     }
   }
   return best_q;
@@ -57,8 +63,9 @@ AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
   result.task = T;
   result.dof = n;
   result.redundancy = n - TaskTraits<T>::m;
+  std::optional<SizeResult> screen;
   if (options.measure && options.find_max > 0 && result.redundancy > 0)
-    q = largest_singular_location<T, N>(model, q, options, result.interrupted);
+    q = largest_singular_location<T, N>(model, q, options, result.interrupted, screen);
   compute_kinematics(model, data, q);
   JacobianSvd<T, N> svd(n);
   svd.compute(data);
@@ -67,6 +74,10 @@ AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
   result.sigma = svd.sigma().head(svd.rank_capacity());
   if (!options.measure) return result;
   result.outside_limits = options.size.limits && !JointLimits(model, true).inside(q);
+  if (result.interrupted && screen) {
+    result.size = std::move(screen);
+    return result;
+  }
   SizeOptions size = options.size;
   size.stop = options.stop;
   result.size = measure_size<T, N>(model, q, size);
@@ -90,16 +101,16 @@ FindSingularityResult find_singularity_shape(const DhTable& table, const Eigen::
 
 // The facade's bodies of one shape: EXTERN is `extern` for the declaration a program sees,
 // empty for the definition ftk::precompiled compiles.
-#define FTK_DETAIL_ANALYZE_INSTANCES(EXTERN, task, N)                                            \
-  EXTERN template ftk::AnalyzeResult ftk::detail::analyze_shape<ftk::Task::task, N>(             \
-      const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                  \
-  EXTERN template ftk::FindSingularityResult                                                     \
-  ftk::detail::find_singularity_shape<ftk::Task::task, N>(                                       \
-      const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                  \
-  EXTERN template Eigen::Matrix<double, N, 1>                                                    \
-  ftk::detail::largest_singular_location<ftk::Task::task, N>(const ftk::Model<N>&,               \
-                                                             const Eigen::Matrix<double, N, 1>&, \
-                                                             const ftk::AnalyzeOptions&, bool&);
+#define FTK_DETAIL_ANALYZE_INSTANCES(EXTERN, task, N)                                              \
+  EXTERN template ftk::AnalyzeResult ftk::detail::analyze_shape<ftk::Task::task, N>(               \
+      const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                    \
+  EXTERN template ftk::FindSingularityResult                                                       \
+  ftk::detail::find_singularity_shape<ftk::Task::task, N>(                                         \
+      const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                    \
+  EXTERN template Eigen::Matrix<double, N, 1>                                                      \
+  ftk::detail::largest_singular_location<ftk::Task::task, N>(                                      \
+      const ftk::Model<N>&, const Eigen::Matrix<double, N, 1>&, const ftk::AnalyzeOptions&, bool&, \
+      std::optional<ftk::SizeResult>&);
 
 #ifdef FTK_PRECOMPILED
 #define FTK_DETAIL_EXTERN_ANALYZE(task, N) FTK_DETAIL_ANALYZE_INSTANCES(extern, task, N)
