@@ -17,8 +17,9 @@
 #include "ftk/random.hpp"
 #include "support/baselines.hpp"
 
-namespace ftk {
 namespace ftk_test {
+
+using namespace ftk;  // the library's names unqualified
 
 void expect_clean(const Eq7Result& r, int n) {
   ASSERT_EQ(r.ranges.size(), n);
@@ -241,4 +242,3 @@ TEST(Eq7Result, ZeroLengthLinksDoNotHang) {
 }
 
 }  // namespace ftk_test
-}  // namespace ftk

@@ -14,8 +14,9 @@
 #include "support/baselines.hpp"
 #include "support/sample_arms.hpp"
 
-namespace ftk {
 namespace ftk_test {
+
+using namespace ftk;  // the library's names unqualified
 
 Eigen::Isometry3d planar_point(double x, double y) {
   Eigen::Isometry3d x_d = Eigen::Isometry3d::Identity();
@@ -396,4 +397,3 @@ TEST(LockedJoint, RejectsPrismaticJoints) {
 }
 
 }  // namespace ftk_test
-}  // namespace ftk
