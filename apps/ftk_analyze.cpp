@@ -165,20 +165,22 @@ void add_kinematics(CsvRow& row, const ftk::AnalyzeResult& r) {
 }
 
 /// The measure columns: size, optimum, limits, fraction, the manifolds' counts and conditioning,
-/// the ranges, the cross-checks and the configuration measured [deg].
+/// the ranges, the cross-checks and the configuration measured [deg]. A measure a signal cut
+/// short has no figures: its cells are empty (a joint it had not reached yet would read 0).
 void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   const ftk::SizeResult& s = *r.size;
-  add(row, "size", s.size);
+  const auto figure = [&s](double x) { return s.interrupted ? std::nullopt : std::optional(x); };
+  add(row, "size", figure(s.size));
   add(row, "optimal_size", s.optimal_size);
   add(row, "limits", s.limits ? "on" : "off");
-  add(row, "fraction", s.fraction());
+  add(row, "fraction", figure(s.fraction()));
   add(row, "manifolds", std::to_string(s.manifolds));
   add(row, "singular_points", std::to_string(s.singular_points));
-  add(row, "min_cond", s.min_cond);  // empty when no traced point was regular
-  add(row, "frac_cond_below", s.frac_cond_below);
-  for (int i = 0; i < r.dof; ++i) add(row, "range_" + std::to_string(i + 1), s.ranges[i]);
-  if (s.size_locked) add(row, "size_locked", *s.size_locked);
-  if (s.size_eq7) add(row, "size_eq7", *s.size_eq7);
+  add(row, "min_cond", figure(s.min_cond));  // empty too when no traced point was regular
+  add(row, "frac_cond_below", figure(s.frac_cond_below));
+  for (int i = 0; i < r.dof; ++i) add(row, "range_" + std::to_string(i + 1), figure(s.ranges[i]));
+  if (s.size_locked) add(row, "size_locked", figure(*s.size_locked));
+  if (s.size_eq7) add(row, "size_eq7", figure(*s.size_eq7));
   for (int i = 0; i < r.dof; ++i)
     add(row, "theta_" + std::to_string(i + 1), ftk::io::format_angle_deg(r.q[i]));
 }
@@ -194,8 +196,8 @@ void warn(const ftk::AnalyzeResult& r) {
               << " <= m = " << r.dof - r.redundancy
               << "): its manifolds are isolated points, so the ranges and the size are 0\n";
   if (r.size->interrupted)
-    std::cerr << "ftk_analyze: interrupted: the measure stopped early; the size and the ranges "
-                 "are lower bounds\n";
+    std::cerr << "ftk_analyze: interrupted: the measure stopped early; its figures are left "
+                 "empty\n";
   else if (r.interrupted)
     std::cerr << "ftk_analyze: interrupted: --find-max stopped early; the row is the largest "
                  "location found so far, as its search measured it (redundancy >= 2: the eq. 7 "

@@ -449,6 +449,15 @@ add_test(NAME cli.analyze.signal_find_max
     "^8,pose,([^,]*,){13}([1-9]|0\\.)" $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/8dof.csv"
     --find-max --find-max-starts 1000000)
 set_tests_properties(cli.analyze.signal_find_max PROPERTIES TIMEOUT 120)
+# A measure cut short has no figures: the PA-10's measure with a million IK starts looking for
+# further manifolds takes minutes, the signal comes after 2 s; its row keeps the pose and σ (13
+# cells after dof and task) and leaves size, fraction, conditioning and the seven ranges empty,
+# never a 0 it did not compute.
+add_test(NAME cli.analyze.signal_during_measure
+  COMMAND sh "${_signal}" 5 INT 2 1 "${_cli_work}/analyze.signal_during_measure" stdout.txt
+    "^7,pose,([^,]*,){13},[^,]*,off,,[0-9]+,[0-9]+,,,,,,,,,,[-0-9]" $<TARGET_FILE:ftk_analyze>
+    --dh "${_baselines}/pa10.csv" --ik-starts 1000000)
+set_tests_properties(cli.analyze.signal_during_measure PROPERTIES TIMEOUT 120)
 
 # ---- URDF input: --urdf, --base, --tip, --to-dh (ftk::urdf) ------------------------------------
 # Expected poses and singular values: tests/apps/urdf_reference.py, which composes the URDF's own

@@ -33,12 +33,18 @@ TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
   tracer.trace_manifold(start);
   IkSolver<T, N> ik(model);
   Random rng(Random::derive(options.seed, 0x1f));
-  for (int k = 0; k < options.ik_starts && !stop_requested(options.trace.stop); ++k) {
+  int k = 0;
+  for (; k < options.ik_starts && !stop_requested(options.trace.stop); ++k) {
     Eigen::Matrix<double, N, 1> q =
         tracer.limits().template random_configuration<N>(rng, model.dof());
     if (ik.solve(x_d, q).converged()) tracer.trace_manifold(q);
   }
-  return tracer.result();
+  TraceResult result = tracer.result();
+  if (k < options.ik_starts) {  // a stop left starts out: manifolds may be missing
+    result.interrupted = true;
+    result.complete = false;
+  }
+  return result;
 }
 
 }  // namespace ftk
