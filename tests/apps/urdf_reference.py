@@ -14,6 +14,8 @@ import xml.etree.ElementTree as ET
 
 import mpmath as mp
 
+from mp_report import print_pose_and_sigma
+
 mp.mp.dps = 50
 
 
@@ -80,17 +82,7 @@ def main(path, base, tip, q_deg):
             J[row + 3, i] = z[row]
     sigma = sorted(mp.svd_r(J, compute_uv=False), reverse=True)
 
-    R = T[0:3, 0:3]
-    w = mp.sqrt(max(0, 1 + R[0, 0] + R[1, 1] + R[2, 2])) / 2
-    x = mp.sqrt(max(0, 1 + R[0, 0] - R[1, 1] - R[2, 2])) / 2
-    y = mp.sqrt(max(0, 1 - R[0, 0] + R[1, 1] - R[2, 2])) / 2
-    z = mp.sqrt(max(0, 1 - R[0, 0] - R[1, 1] + R[2, 2])) / 2
-    x = mp.sign(R[2, 1] - R[1, 2]) * x if x else x
-    y = mp.sign(R[0, 2] - R[2, 0]) * y if y else y
-    z = mp.sign(R[1, 0] - R[0, 1]) * z if z else z
-    for name, v in [("x", p[0]), ("y", p[1]), ("z", p[2]), ("qw", w), ("qx", x), ("qy", y),
-                    ("qz", z)] + [("sigma_%d" % (i + 1), s) for i, s in enumerate(sigma)]:
-        print("%-8s %s" % (name, mp.nstr(v, 16)))
+    print_pose_and_sigma(T, p, sigma)
 
 
 if __name__ == "__main__":
