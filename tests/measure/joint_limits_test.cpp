@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -214,15 +215,14 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheFourJointBaseline) {
 }
 
 // The KUKA iiwa 7 (data/robots/kuka_iiwa7.urdf as `ftk_analyze --to-dh` converts it, with its
-// URDF limits) at a generic configuration: the tracer and the locked sweep agree joint by joint.
-TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
+// URDF limits: ±170° on joints 1, 3, 5, ±120° on 2, 4, 6, ±175° on 7) at q [deg].
+ftk::DhTable iiwa(const std::array<double, 7>& q_deg) {
   const double rows[7][5] = {{-90, 0, 0.34, -170, 170}, {90, 0, 0, -120, 120},
                              {90, 0, 0.4, -170, 170},   {-90, 0, 0, -120, 120},
                              {-90, 0, 0.4, -170, 170},  {90, 0, 0, -120, 120},
                              {0, 0, 0.2294, -175, 175}};
   ftk::DhTable t;
   t.rows.resize(7);
-  const double q_deg[7] = {10, 30, 20, -60, 15, 40, 5};
   for (int i = 0; i < 7; ++i) {
     t.rows[i].alpha = deg_to_rad(rows[i][0]);
     t.rows[i].a = rows[i][1];
@@ -231,10 +231,72 @@ TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
     t.rows[i].upper = deg_to_rad(rows[i][4]);
     t.rows[i].theta = deg_to_rad(q_deg[i]);
   }
+  return t;
+}
+
+// At a generic configuration the tracer and the locked sweep agree joint by joint.
+TEST(JointLimits, TracerAndLockedSweepAgreeOnTheIiwa) {
+  const ftk::DhTable t = iiwa({10, 30, 20, -60, 15, 40, 5});
   const ftk::SizeResult r = expect_limited_agreement<ftk::Task::pose, 7>(t);
   EXPECT_NEAR(r.optimal_size, deg_to_rad(2 * (3 * 170 + 3 * 120 + 175)), 1e-12);
   // The elbow of an S-R-S arm is fixed on a self-motion manifold (shoulder–wrist distance).
   EXPECT_LT(r.ranges[3], 1e-6);
+}
+
+// The iiwa stretched out (q = 0, exactly singular): axes 1, 3, 5 and 7 lie on one line. The
+// pose is reached exactly where θ_4 = 0 (the shoulder–wrist distance is the largest), θ_2 = 0
+// (the wrist straight above the shoulder; 180° is outside ±120°), θ_6 = 0 (likewise) and the
+// turns about the line cancel: ±t_1 ± t_3 ± t_5 ± t_7 = 0 (mod 2π), each within its limits.
+// So joint k takes every angle of its limits that the other three can balance: its range is
+// min(its width, the sum of the others' spans on each side), and joints 2, 4, 6 are fixed. No
+// pair of coaxial joints reaches as far as the four together.
+void expect_coaxial_balance(const ftk::DhTable& t, const std::array<double, 7>& expected_deg) {
+  const ftk::Model<7> model(t);
+  const Vec<7> q = t.configuration();
+  ftk::SizeOptions options;
+  options.limits = true;
+  const ftk::SizeResult traced = ftk::measure_size<ftk::Task::pose, 7>(model, q, options);
+  ftk::LockedJointOptions locked_options;
+  locked_options.limits = true;
+  const ftk::LockedJointResult<7> locked =
+      ftk::locked_joint_measure<ftk::Task::pose, 7>(model, q, locked_options);
+  for (int i = 0; i < 7; ++i) {
+    // At the fold both measures accept a task error of 1e-9 (TraceOptions::fold_tolerance,
+    // LockedJointOptions::rank_loss_ik_tolerance); the elbow's shoulder–wrist distance there
+    // is 0.8·cos(θ_4/2) ≈ 0.8 − 0.1·θ_4², so θ_4 may wander by ±√(1e-9/0.1) = ±1e-4.
+    const double tol = expected_deg[i] == 0 ? 2e-4 : 1e-9;
+    EXPECT_NEAR(traced.ranges[i], deg_to_rad(expected_deg[i]), tol) << "traced, joint " << i + 1;
+    EXPECT_NEAR(locked.ranges[i], deg_to_rad(expected_deg[i]), tol) << "locked, joint " << i + 1;
+  }
+}
+
+TEST(JointLimits, FourCoaxialJointsOfTheStretchedIiwaBalanceEachOther) {
+  // Joint 7 (±175°) is balanced by 1, 3, 5 together (±510°): its whole width, 350°.
+  expect_coaxial_balance(iiwa({0, 0, 0, 0, 0, 0, 0}), {340, 0, 340, 0, 340, 0, 350});
+}
+
+TEST(JointLimits, CoaxialJointsWithNarrowLimitsBalanceOnlyTogether) {
+  // Joints 1, 3, 5 within ±30°: joint 7 turns by at most their sum, ±90° (a pair: ±30°), at a
+  // start off the middle of its limits (θ_7 = 100°: 75° up to its limit, 90° down).
+  ftk::DhTable t = iiwa({0, 0, 0, 0, 0, 0, 100});
+  for (int i : {0, 2, 4}) {
+    t.rows[i].lower = deg_to_rad(-30);
+    t.rows[i].upper = deg_to_rad(30);
+  }
+  expect_coaxial_balance(t, {60, 0, 60, 0, 60, 0, 75 + 90});
+  // The same arm with axis 3 pointing the other way (z_2 flipped: α_2 and α_3 turn by 180°,
+  // d_3 changes sign): the same frames at q, joint 3 turning the other way round.
+  ftk::DhTable flipped = t;
+  flipped.rows[1].alpha = deg_to_rad(-90);
+  flipped.rows[2].alpha = deg_to_rad(-90);
+  flipped.rows[2].d = -0.4;
+  const ftk::Model<7> model_a(t), model_b(flipped);
+  ftk::Data<7> a(model_a), b(model_b);
+  ftk::forward_kinematics(model_a, a, Vec<7>(t.configuration()));
+  ftk::forward_kinematics(model_b, b, Vec<7>(flipped.configuration()));
+  ASSERT_TRUE(a.tool.isApprox(b.tool, 1e-12));
+  ASSERT_TRUE(a.axes.col(2).isApprox(-b.axes.col(2), 1e-12));
+  expect_coaxial_balance(flipped, {60, 0, 60, 0, 60, 0, 75 + 90});
 }
 
 }  // namespace ftk_test

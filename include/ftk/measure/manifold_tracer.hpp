@@ -307,9 +307,10 @@ class ManifoldTracer {
   // Leaves the corrector's kinematics and SVD at q.
   void add_exact_circles(const JointVector& q) {
     corrector_.evaluate(q);
-    for (const tracer::ExactCircle& c :
-         tracer::exact_circles<T, N>(*model_, corrector_.data(), scale_)) {
-      tracer::add_exact_circle<N>(c, q, limits_, result_.sets);
+    const std::vector<tracer::ExactCircle> circles =
+        tracer::exact_circles<T, N>(*model_, corrector_.data(), scale_);
+    tracer::add_exact_sets<N>(circles, q, limits_, result_.sets);
+    for (const tracer::ExactCircle& c : circles) {
       traced_.begin_branch();
       for (const JointVector& p : tracer::exact_circle_points<N>(c, q, limits_)) traced_.add(p);
     }

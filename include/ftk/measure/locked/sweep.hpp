@@ -58,7 +58,7 @@ class LockedJointSweep {
 
   bool has_seeds() const { return !seeds_.empty(); }
 
-  /// The circles through the seeds that the axes' geometry makes exact (a coaxial pair, or for
+  /// The circles through the seeds that the axes' geometry makes exact (coaxial joints, or for
   /// position tasks an axis through the tool point; tracer/exact_circles.hpp): joint i locked
   /// anywhere on one, the arm still reaches x_d. They are added whole (within the limits), in
   /// closed form: where the reduced arm is singular along them, continuation in φ converges
@@ -69,8 +69,8 @@ class LockedJointSweep {
     const double scale = tracer::arm_scale(model);
     for (const JointVector& seed : seeds_) {
       compute_kinematics(model, data, seed);
-      for (const tracer::ExactCircle& c : tracer::exact_circles<T, N>(model, data, scale))
-        tracer::add_exact_circle<N>(c, seed, limits, result_.sets);
+      tracer::add_exact_sets<N>(tracer::exact_circles<T, N>(model, data, scale), seed, limits,
+                                result_.sets);
     }
   }
 

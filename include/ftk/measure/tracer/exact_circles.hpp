@@ -3,7 +3,8 @@
 //   - a coaxial pair i < j: turning joint i by t and joint j by −t rotates the links between
 //     them about the common line and leaves every frame from j on in place, so the circle
 //     q + t(e_i − e_j) reaches x_d (q + t(e_i + e_j) when the axes point opposite ways); for the
-//     orientation task parallel axes suffice;
+//     orientation task parallel axes suffice; three or more joints on one line turn together
+//     (add_exact_sets), which reaches further within joint limits than any pair;
 //   - position tasks (position, planar): a joint whose axis passes through the tool point turns
 //     everything after it about a line through that point, which stays put: q + t·e_i.
 // Both are whole circles of the manifold through q. When they consist of singular points (the
@@ -17,6 +18,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "ftk/kinematics/data.hpp"
@@ -77,26 +79,52 @@ std::vector<ExactCircle> exact_circles(const Model<N>& model, const Data<N>& dat
   return circles;
 }
 
-/// Adds the arc of circle c through q to the angle sets: the whole circle, or within the joint
-/// limits the part that is reachable from q without leaving them.
+/// Adds what the exact circles through q cover to the angle sets, within the joint limits and
+/// reachable from q without leaving them. An axis through the tool point: its joint's arc. The
+/// coaxial pairs that share joint k are a group on one line (parallel axes for the orientation
+/// task): turning each member j by t_j with Σ ±t_j = 0 (+ where an axis points k's way) moves
+/// the links between members about that line and leaves every frame after the last in place,
+/// so joint k takes every t_k that its partners can balance — t_k within its own limits and
+/// within −Σ ±[the partners' spans]. For a pair that is the circle's arc; three or more
+/// coaxial joints (the iiwa stretched out: 1, 3, 5 and 7) reach further than any pair.
 template <int N>
-void add_exact_circle(const ExactCircle& c, const Eigen::Matrix<double, N, 1>& q,
-                      const JointLimits& limits, std::vector<ArcSet>& sets) {
-  double lo = -kPi, hi = kPi;  // of t
-  if (limits.limited(c.i)) {
-    const double u = limits.unwrap(c.i, q[c.i]);
-    lo = std::max(lo, limits.lower(c.i) - u);
-    hi = std::min(hi, limits.upper(c.i) - u);
+void add_exact_sets(const std::vector<ExactCircle>& circles, const Eigen::Matrix<double, N, 1>& q,
+                    const JointLimits& limits, std::vector<ArcSet>& sets) {
+  const auto span = [&](int i) -> std::pair<double, double> {  // of t_i
+    if (!limits.limited(i)) return {-kPi, kPi};
+    const double u = limits.unwrap(i, q[i]);
+    return {limits.lower(i) - u, limits.upper(i) - u};
+  };
+  for (int k = 0; k < static_cast<int>(q.size()); ++k) {
+    bool through_point = false, coaxial = false;
+    double lo = 0, hi = 0;  // of t_k = −Σ ±t_j over the partners j
+    for (const ExactCircle& c : circles) {
+      if (c.j < 0) {
+        through_point = through_point || c.i == k;
+        continue;
+      }
+      if (c.i != k && c.j != k) continue;
+      const auto [a, b] = span(c.i == k ? c.j : c.i);
+      if (c.sign < 0) {  // the same direction: t_k = −t_j
+        lo -= b;
+        hi -= a;
+      } else {  // opposite directions: t_k = t_j
+        lo += a;
+        hi += b;
+      }
+      coaxial = true;
+    }
+    if (!through_point && !coaxial) continue;
+    const auto [a, b] = span(k);
+    if (through_point) {
+      lo = a;
+      hi = b;
+    } else {
+      lo = std::max(lo, a);
+      hi = std::min(hi, b);
+    }
+    if (hi >= lo) sets[k].add_interval(q[k] + lo, q[k] + hi);
   }
-  if (c.j >= 0 && limits.limited(c.j)) {  // q_j + sign·t within [lower, upper]
-    const double u = limits.unwrap(c.j, q[c.j]);
-    const double a = (limits.lower(c.j) - u) * c.sign, b = (limits.upper(c.j) - u) * c.sign;
-    lo = std::max(lo, std::min(a, b));
-    hi = std::min(hi, std::max(a, b));
-  }
-  if (!(hi >= lo)) return;
-  sets[c.i].add_interval(q[c.i] + lo, q[c.i] + hi);
-  if (c.j >= 0) sets[c.j].add_interval(q[c.j] + c.sign * lo, q[c.j] + c.sign * hi);
 }
 
 /// 65 points of circle c through q, evenly spaced, those inside the limits: the polyline the
