@@ -1,7 +1,7 @@
 // What the ftk command-line tools share, written once: the exit codes, the robot input
 // (`--dh FILE` or `--urdf FILE [--base LINK] [--tip LINK]`, looked up in the data folders), the
 // options both tools have (--task, --seed, --limits), enum options mapped by CLI11 transformers,
-// one CSV row as (name, value) pairs, the outputs that must not be the input, the SIGINT/SIGTERM
+// the result rows (output_format.hpp), the outputs that must not be the input, the SIGINT/SIGTERM
 // handler, and the parse + exception → message and exit code wrapper.
 //
 // A tool built without ftk::urdf (FTK_HAVE_URDF undefined) still offers --urdf, and rejects it
@@ -35,6 +35,7 @@
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/math.hpp"
+#include "output_format.hpp"
 #ifdef FTK_HAVE_URDF
 #include "ftk/urdf/urdf.hpp"
 #include "ftk/version.hpp"
@@ -289,38 +290,6 @@ struct CommonOptions {
                 << " gives no joint limits; every joint is unlimited\n";
   }
 };
-
-/// One CSV row as (column name, value text) pairs, in output order; a tool appends to it.
-using CsvRow = std::vector<std::pair<std::string, std::string>>;
-
-/// A number as a cell; one that is not finite (a figure that could not be computed, e.g. the
-/// condition number of a manifold that has no regular point) is an empty cell, never inf or nan.
-inline std::string number_cell(double value) {
-  return std::isfinite(value) ? io::format_double(value) : std::string();
-}
-inline void add(CsvRow& row, std::string name, double value) {
-  row.emplace_back(std::move(name), number_cell(value));
-}
-/// A figure that may not have been computed: empty when it was not.
-inline void add(CsvRow& row, std::string name, const std::optional<double>& value) {
-  row.emplace_back(std::move(name), value ? number_cell(*value) : std::string());
-}
-inline void add(CsvRow& row, std::string name, std::string value) {
-  row.emplace_back(std::move(name), std::move(value));
-}
-
-/// Writes the header line and the value line(s) of rows that share the first row's columns.
-inline std::string format_csv(const std::vector<CsvRow>& rows) {
-  std::string s;
-  if (rows.empty()) return s;
-  for (std::size_t c = 0; c < rows[0].size(); ++c) s += (c ? "," : "") + rows[0][c].first;
-  s += '\n';
-  for (const CsvRow& row : rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) s += (c ? "," : "") + row[c].second;
-    s += '\n';
-  }
-  return s;
-}
 
 /// Throws UsageError when the output `path` of `option` is the robot file `input`: the same
 /// path, or the same file by another name (a symbolic or hard link). With `replaced_directory`

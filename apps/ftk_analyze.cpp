@@ -1,8 +1,8 @@
 // ftk_analyze: measures a robot from a DH CSV or a URDF chain at the table's configuration (or
-// --q) and prints one CSV row: dof, task, tool position [m], tool orientation as a unit
-// quaternion (qw ≥ 0) and the singular values of the task Jacobian, descending (docs/theory.md
-// §5), then the size of its self-motion manifolds. `--to-dh` prints the robot's DH CSV instead,
-// so a URDF chain becomes a table `--dh` reads.
+// --q) and prints one row (CSV, JSON or a table: --format): dof, task, tool position [m], tool
+// orientation as a unit quaternion (qw ≥ 0) and the singular values of the task Jacobian,
+// descending (docs/theory.md §5), then the size of its self-motion manifolds. `--to-dh` prints the
+// robot's DH CSV instead, so a URDF chain becomes a table `--dh` reads.
 //
 // ftk::analyze (ftk/analyze.hpp) measures; this file maps options to AnalyzeOptions and the
 // result to columns. A new column is one more add(row, ...) in format_row.
@@ -38,11 +38,49 @@ Eigen::Quaterniond canonical_quaternion(const Eigen::Matrix3d& R) {
   return q;
 }
 
-/// Samples of a traced manifold as CSV: manifold,branch,s,theta_1..theta_n [deg],cond (empty
-/// where the Jacobian is singular and the condition number infinite).
+/// The columns of the result, for --help and README.md (the names say the unit: radians for the
+/// sizes and ranges, as the source's figures are, degrees for the angles of a configuration).
+const std::vector<ftk::app::ColumnDoc> kColumns = {
+    {"dof", "-", "number of joints n"},
+    {"task", "-", "position, pose, orientation or planar (m = 3, 6, 3, 2 task coordinates)"},
+    {"x_m, y_m, z_m", "m", "tool position in the base frame"},
+    {"qw, qx, qy, qz", "-", "tool orientation as a unit quaternion, qw >= 0"},
+    {"sigma_j", "-", "singular values of the task Jacobian, descending, j = 1..min(m, n)"},
+    {"size_rad", "rad", "size of the self-motion manifolds: the sum of the ranges"},
+    {"optimal_size_rad", "rad", "its optimum: n*2*pi, or the sum of the limit widths (--limits)"},
+    {"limits", "-", "on with --limits, else off"},
+    {"fraction", "-", "size_rad / optimal_size_rad"},
+    {"manifolds", "-", "self-motion manifolds found through the location"},
+    {"singular_points", "-", "singular points met on them"},
+    {"min_cond", "-", "smallest condition number met on them (empty: no regular point)"},
+    {"frac_cond_below", "-", "share of the traced arc length with cond < --cond-threshold"},
+    {"range_i_rad", "rad", "joint i's range: the part of its circle the manifolds cover"},
+    {"size_locked_rad", "rad", "the locked-joint measure (--verify-locked, redundancy >= 2)"},
+    {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
+    {"theta_i_deg", "deg", "the configuration measured"},
+};
+
+/// The columns of --trace.
+const std::vector<ftk::app::ColumnDoc> kTraceColumns = {
+    {"manifold, branch", "-", "which manifold (1..manifolds) and which branch of it"},
+    {"s_rad", "rad", "arc length along the branch in joint space"},
+    {"theta_i_deg", "deg", "the sample's configuration"},
+    {"cond", "-", "its condition number (empty where the Jacobian is singular)"},
+};
+
+/// The --help footer: the columns of the result and of --trace.
+std::string columns_footer() {
+  return ftk::app::columns_help(
+             "Columns (CSV header = JSON keys; i = 1..n; empty cell / JSON null: not computed):",
+             kColumns) +
+         ftk::app::columns_help("Columns of --trace FILE (CSV):", kTraceColumns);
+}
+
+/// Samples of a traced manifold as CSV: manifold,branch,s_rad,theta_1_deg..theta_n_deg,cond
+/// (empty where the Jacobian is singular and the condition number infinite).
 std::string format_trace(const ftk::TraceResult& m, int n) {
-  std::string s = "manifold,branch,s";
-  for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1);
+  std::string s = "manifold,branch,s_rad";
+  for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1) + "_deg";
   s += ",cond\n";
   for (const ftk::TraceSample& t : m.samples) {
     s += std::to_string(t.manifold + 1) + "," + std::to_string(t.branch + 1) + "," +
@@ -62,6 +100,7 @@ struct Cli {
   double locked_step_deg = 1.0, cond_threshold = 10;
   int ik_starts = 32, find_max_starts = 2000;
   std::string trace_path;
+  ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
 
   void add_options(CLI::App& app) {
     common.add_robot(app, "Robot");
@@ -80,22 +119,21 @@ struct Cli {
     std::vector<CLI::Option*> measure_only;
     measure_only.push_back(
         app.add_flag("--kinematics-only", kinematics_only,
-                     "Only the first form's columns (pose and singular values), no manifold "
+                     "Only the columns dof to sigma_j (pose and singular values), no manifold "
                      "measure"));
     ftk::app::add_checked(app, "--ik-starts", ik_starts,
                           "Random IK starts looking for further manifolds of the location",
                           CLI::Range(0, 1000000));
     measure_only.push_back(
         app.add_flag("--verify-locked", verify_locked,
-                     "Redundancy 1: also run the locked-joint measure (column size_locked)"));
+                     "Redundancy 1: also run the locked-joint measure (column size_locked_rad)"));
     ftk::app::add_checked(app, "--locked-step", locked_step_deg,
                           "Resolution of the locked-joint sweep [deg]", CLI::Range(0.01, 45.0));
     ftk::app::add_checked(app, "--cond-threshold", cond_threshold,
                           "Condition number below which arc length counts in frac_cond_below",
                           CLI::PositiveNumber);
     measure_only.push_back(
-        app.add_option("--trace", trace_path,
-                       "Write every traced sample as CSV (manifold,branch,s,theta_1..n [deg],cond)")
+        app.add_option("--trace", trace_path, "Write every traced sample as CSV (columns below)")
             ->type_name("FILE"));
     measure_only.push_back(app.add_flag(
         "--find-max", find_max,
@@ -103,7 +141,13 @@ struct Cli {
         "--find-max-starts seeded random starts, measure each) and report that location"));
     ftk::app::add_checked(app, "--find-max-starts", find_max_starts, "Random starts of --find-max",
                           CLI::Range(1, 10000000));
+    ftk::app::add_choice(app, "--format", format, ftk::app::output_format_choices(),
+                         "The result as csv (one header line, one row), json (one object, the "
+                         "columns as keys) or table (one aligned 'column  value' line each)")
+        ->type_name("FORMAT")
+        ->default_str("csv");
     for (CLI::Option* o : measure_only) to_dh_flag->excludes(o);
+    app.footer(columns_footer);
   }
 
   /// The configuration to measure [rad]: --q, else the table's.
@@ -153,9 +197,9 @@ void add_kinematics(CsvRow& row, const ftk::AnalyzeResult& r) {
   add(row, "dof", std::to_string(r.dof));
   add(row, "task", ftk::to_string(r.task));
   const Eigen::Vector3d p = r.tool.translation();
-  add(row, "x", p.x());
-  add(row, "y", p.y());
-  add(row, "z", p.z());
+  add(row, "x_m", p.x());
+  add(row, "y_m", p.y());
+  add(row, "z_m", p.z());
   const Eigen::Quaterniond quat = canonical_quaternion(r.tool.linear());
   add(row, "qw", quat.w());
   add(row, "qx", quat.x());
@@ -170,19 +214,20 @@ void add_kinematics(CsvRow& row, const ftk::AnalyzeResult& r) {
 void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   const ftk::SizeResult& s = *r.size;
   const auto figure = [&s](double x) { return s.interrupted ? std::nullopt : std::optional(x); };
-  add(row, "size", figure(s.size));
-  add(row, "optimal_size", s.optimal_size);
+  add(row, "size_rad", figure(s.size));
+  add(row, "optimal_size_rad", s.optimal_size);
   add(row, "limits", s.limits ? "on" : "off");
   add(row, "fraction", figure(s.fraction()));
   add(row, "manifolds", std::to_string(s.manifolds));
   add(row, "singular_points", std::to_string(s.singular_points));
   add(row, "min_cond", figure(s.min_cond));  // empty too when no traced point was regular
   add(row, "frac_cond_below", figure(s.frac_cond_below));
-  for (int i = 0; i < r.dof; ++i) add(row, "range_" + std::to_string(i + 1), figure(s.ranges[i]));
-  if (s.size_locked) add(row, "size_locked", figure(*s.size_locked));
-  if (s.size_eq7) add(row, "size_eq7", figure(*s.size_eq7));
   for (int i = 0; i < r.dof; ++i)
-    add(row, "theta_" + std::to_string(i + 1), ftk::io::format_angle_deg(r.q[i]));
+    add(row, "range_" + std::to_string(i + 1) + "_rad", figure(s.ranges[i]));
+  if (s.size_locked) add(row, "size_locked_rad", figure(*s.size_locked));
+  if (s.size_eq7) add(row, "size_eq7_rad", figure(*s.size_eq7));
+  for (int i = 0; i < r.dof; ++i)
+    add(row, "theta_" + std::to_string(i + 1) + "_deg", ftk::io::format_angle_deg(r.q[i]));
 }
 
 /// What a reader of the row should know about how it was measured.
@@ -231,16 +276,15 @@ int run(const Cli& cli, const char* argv0) {
   if (result.size) add_measure(row, result);
   if (result.size && !cli.trace_path.empty())
     ftk::app::write_output(cli.trace_path, format_trace(result.size->traced, result.dof));
-  ftk::app::write_output("", ftk::app::format_csv({row}));
+  ftk::app::write_output("", ftk::app::format_rows(cli.format, {row}, true));
   return ftk::app::finished_exit_code();
 }
 
 constexpr char kAbout[] =
     "Measures a robot given as a DH CSV file or a URDF chain at one configuration and prints\n"
-    "one CSV row: dof,task,x,y,z,qw,qx,qy,qz,sigma_1,...,sigma_k (tool position [m], tool\n"
-    "orientation as a unit quaternion with qw >= 0, singular values of the task Jacobian,\n"
-    "descending, k = min(m, dof)), then the size of its self-motion manifolds. Numbers have\n"
-    "round-trip precision.";
+    "one row (CSV by default, --format): its tool pose and the singular values of its task\n"
+    "Jacobian, then the size of its self-motion manifolds (the columns are listed below).\n"
+    "Numbers have round-trip precision.";
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // ftk_design: designs optimally fault-tolerant variants of a baseline arm (docs/theory.md §3,
-// §5). One CSV row per design found: how it was found, its size at the singular location where
-// its optimal manifold lies, the per-joint ranges, that configuration and the DH table.
+// §5). One row per design found (CSV, JSON or a table: --format): how it was found, its size
+// at the singular location where its optimal manifold lies, the per-joint ranges, that
+// configuration and the DH table.
 //
 // ftk::design::run (ftk/design/run.hpp) designs; this file maps options to RunOptions and the
 // designs to rows and files.
@@ -31,6 +32,36 @@ namespace {
 using ftk::app::add;
 using ftk::app::CsvRow;
 
+/// The columns of the result, for --help and README.md (the names say the unit: radians for the
+/// sizes and ranges, as the source's figures are, degrees for angles, metres for lengths).
+const std::vector<ftk::app::ColumnDoc> kColumns = {
+    {"design", "-", "1..restarts"},
+    {"seed", "-", "the seed of this restart (from --seed and the restart)"},
+    {"backend", "-", "coordinate or nlopt:ALG"},
+    {"status", "-", "optimal, budget, no-improvement, interrupted or failed"},
+    {"size_rad", "rad", "the design's size, as ftk_analyze measures the written design"},
+    {"optimal_size_rad", "rad", "its optimum: n*2*pi, or the sum of the limit widths (--limits)"},
+    {"fraction", "-", "size_rad / optimal_size_rad"},
+    {"evaluations", "-", "size evaluations of the restart"},
+    {"time_s", "s", "wall time of the restart"},
+    {"min_cond", "-", "smallest condition number met on its manifolds"},
+    {"size_locked_rad", "rad", "the locked-joint measure (empty where not taken)"},
+    {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
+    {"range_i_rad", "rad", "joint i's range: the part of its circle the manifolds cover"},
+    {"theta_i_deg", "deg", "the singular configuration measured"},
+    {"alpha_i_deg", "deg", "DH twist of joint i"},
+    {"a_i_m", "m", "DH length of joint i"},
+    {"d_i_m", "m", "DH offset of joint i"},
+    {"limits", "-", "on with --limits, else off"},
+};
+
+/// The --help footer: the columns of the result.
+std::string columns_footer() {
+  return ftk::app::columns_help(
+      "Columns (one row per design; CSV header = JSON keys; i = 1..n; empty / null: not computed):",
+      kColumns);
+}
+
 /// The --backend names: coordinate, then the NLopt algorithms of this build, in that order.
 std::vector<std::pair<std::string, int>> backend_choices() {
   std::vector<std::pair<std::string, int>> choices{{"coordinate", 0}};
@@ -53,6 +84,7 @@ struct Cli {
   long max_evaluations = 20000;
   double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2;
   bool quiet = false;
+  ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
 
   void add_options(CLI::App& app) {
     common.add_robot(app, "Baseline robot");
@@ -93,12 +125,20 @@ struct Cli {
         "Random IK starts looking for more manifolds per evaluation (redundancy 1)",
         CLI::Range(0, 100000));
     add_backend_option(app);
-    app.add_option("--out", out_path, "Write the CSV here (atomically) instead of standard output")
+    app.add_option("--out", out_path,
+                   "Write the result here (atomically) instead of standard output")
         ->type_name("FILE");
     app.add_option("--out-dir", out_dir,
                    "Also write each design as design_K.csv and design_K.urdf here")
         ->type_name("DIR");
+    ftk::app::add_choice(app, "--format", format, ftk::app::output_format_choices(),
+                         "The result as csv (a header line, one row per design), json (an "
+                         "array of objects, the columns as keys) or table (aligned columns; a "
+                         "single design as one 'column  value' line each)")
+        ->type_name("FORMAT")
+        ->default_str("csv");
     app.add_flag("--quiet", quiet, "No progress line on standard error");
+    app.footer(columns_footer);
   }
 
   void add_backend_option(CLI::App& app) {
@@ -186,25 +226,25 @@ CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cl
   add(row, "seed", std::to_string(design.seed));
   add(row, "backend", cli.backend_name());
   add(row, "status", ftk::design::to_string(r.status));
-  add(row, "size", figure(r.size));
-  add(row, "optimal_size", r.optimal_size);
+  add(row, "size_rad", figure(r.size));
+  add(row, "optimal_size_rad", r.optimal_size);
   add(row, "fraction", figure(r.fraction()));
   add(row, "evaluations", std::to_string(r.evaluations));
-  add(row, "seconds", r.seconds);
+  add(row, "time_s", r.seconds);
   add(row, "min_cond", figure(r.report.min_cond));
-  add(row, "size_locked", r.report.size_locked);
-  add(row, "size_eq7", r.report.size_eq7);
+  add(row, "size_locked_rad", r.report.size_locked);
+  add(row, "size_eq7_rad", r.report.size_eq7);
   for (int i = 0; i < n; ++i)
-    add(row, "range_" + std::to_string(i + 1),
+    add(row, "range_" + std::to_string(i + 1) + "_rad",
         r.report.ranges.size() > i ? figure(r.report.ranges[i]) : std::nullopt);
   const auto dh = [&](int i) { return r.table.dof() > i ? r.table.rows[i] : ftk::DhRow{}; };
   for (int i = 0; i < n; ++i)
-    add(row, "theta_" + std::to_string(i + 1), ftk::io::format_angle_deg(dh(i).theta));
+    add(row, "theta_" + std::to_string(i + 1) + "_deg", ftk::io::format_angle_deg(dh(i).theta));
   for (int i = 0; i < n; ++i) {
     const std::string j = std::to_string(i + 1);
-    add(row, "alpha_" + j, ftk::io::format_angle_deg(dh(i).alpha));
-    add(row, "a_" + j, dh(i).a);
-    add(row, "d_" + j, dh(i).d);
+    add(row, "alpha_" + j + "_deg", ftk::io::format_angle_deg(dh(i).alpha));
+    add(row, "a_" + j + "_m", dh(i).a);
+    add(row, "d_" + j + "_m", dh(i).d);
   }
   add(row, "limits", cli.common.limits ? "on" : "off");
   return row;
@@ -268,15 +308,15 @@ int run(const Cli& cli, const char* argv0) {
   for (std::size_t k = 0; k < designs.size(); ++k)
     rows.push_back(design_row(static_cast<int>(k), designs[k], table.dof(), cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
-  ftk::app::write_output(cli.out_path, ftk::app::format_csv(rows));
+  ftk::app::write_output(cli.out_path, ftk::app::format_rows(cli.format, rows, false));
   return ftk::app::finished_exit_code();
 }
 
 constexpr char kAbout[] =
     "Designs optimally fault-tolerant variants of a baseline arm: drives it to a singular\n"
     "configuration, measures the size of the self-motion manifolds there and changes the DH\n"
-    "parameters a, d, alpha until every joint's range spans 2*pi (size n*2*pi). Writes one CSV\n"
-    "row per design.";
+    "parameters a, d, alpha until every joint's range spans 2*pi (size n*2*pi). Writes one row\n"
+    "per design (CSV by default, --format; the columns are listed below).";
 
 }  // namespace
 

@@ -74,6 +74,10 @@ endif()
 if(FTK_HAVE_NLOPT)
   ftk_add_test_dir("design/nlopt/" ftk::nlopt)
 endif()
+# The tools' output writers (apps/output_format.hpp, which needs no CLI11), without a tool
+# around them, so that the unit-test builds (ci-asan: no tools) run them too.
+ftk_add_test_dir("apps/")
+target_include_directories(output_format_test PRIVATE "${PROJECT_SOURCE_DIR}/apps")
 endif()
 
 # The format check: every tracked C++ file as the repository's .clang-format says. Only where

@@ -80,12 +80,12 @@ function(ftk_cli_test name)
   endif()
 endfunction()
 
-set(_pose_header "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,sigma_4,sigma_5,sigma_6")
+set(_pose_header "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,sigma_4,sigma_5,sigma_6")
 # The PA-10 at its table θ: pose and σ from tests/apps/dh_reference.py (±1e-12; the rank-2
 # point of docs/theory.md §4).
 set(_pa10_table_values
   dof=7 task=pose
-  "x~-1e-12:1e-12" "y~0.414066557615572:0.414066557617572" "z~-0.405013968228164:-0.405013968226164"
+  "x_m~-1e-12:1e-12" "y_m~0.414066557615572:0.414066557617572" "z_m~-0.405013968228164:-0.405013968226164"
   "qw~0:1e-9" "qx~-1e-9:1e-9"
   "sigma_1~2.032140810884255:2.032140810886255" "sigma_4~0.185550050090323:0.185550050092323"
   # the rank-2 singular point: the two smallest are zero
@@ -93,7 +93,7 @@ set(_pa10_table_values
 
 # ---- ftk_analyze --------------------------------------------------------------------------------
 ftk_cli_test(analyze.help ARGS --help
-  STDOUT "--dh FILE.*--q DEG,DEG.*--task TASK.*Exit codes:.*2  usage error.*3  input error")
+  STDOUT "--dh FILE.*--q DEG,DEG.*--task TASK.*--format FORMAT.*Columns [^\n]*\n  dof  +-  +number of joints n\n.*\n  x_m, y_m, z_m  +m  +tool position[^\n]*\n.*\n  range_i_rad  +rad  +joint i's range[^\n]*\n.*\n  theta_i_deg  +deg  +the configuration measured\n.*Columns of --trace FILE[^\n]*\n.*\n  s_rad  +rad  .*Exit codes:.*2  usage error.*3  input error")
 ftk_cli_test(analyze.version ARGS --version STDOUT "^ftk_analyze ${PROJECT_VERSION}\n$")
 
 ftk_cli_test(analyze.pa10 ARGS --dh "${_baselines}/pa10.csv"
@@ -108,8 +108,8 @@ ftk_cli_test(analyze.pa10_relative ARGS --dh data/baselines/pa10.csv WORKDIR "${
 # Another configuration: pose and σ from tests/apps/dh_reference.py at that q (±1e-12).
 ftk_cli_test(analyze.q_override ARGS --dh "${_baselines}/pa10.csv" --q "10,-30,20,60,-45,15,5"
   HEADER "${_pose_header}"
-  VALUES "x~0.252081149088418:0.252081149090418" "y~0.261284030195093:0.261284030197093"
-    "z~1.146412850426383:1.146412850428383" "qw~0.921686637019268:0.921686637021268"
+  VALUES "x_m~0.252081149088418:0.252081149090418" "y_m~0.261284030195093:0.261284030197093"
+    "z_m~1.146412850426383:1.146412850428383" "qw~0.921686637019268:0.921686637021268"
     "qx~-0.189724000222200:-0.189724000220200" "qy~0.299738174494911:0.299738174496911"
     "qz~-0.157020933727029:-0.157020933725029" "sigma_1~2.246294133142631:2.246294133144631"
     "sigma_6~0.132315062895649:0.132315062897649")
@@ -118,7 +118,7 @@ ftk_cli_test(analyze.q_override ARGS --dh "${_baselines}/pa10.csv" --q "10,-30,2
 # Rz(-10 deg), i.e. qw = cos 5 deg, qz = -sin 5 deg (the sign fails if the minus is lost, the
 # position if --q is ignored).
 ftk_cli_test(analyze.q_negative ARGS --dh "${_baselines}/pa10.csv" --q "-10, 0,0,0,0,0,0"
-  VALUES dof=7 "x~-1e-12:1e-12" "y~-1e-12:1e-12" "z~1.399999999999:1.400000000001"
+  VALUES dof=7 "x_m~-1e-12:1e-12" "y_m~-1e-12:1e-12" "z_m~1.399999999999:1.400000000001"
     "qw~0.996194698090745:0.996194698092745" "qx~-1e-12:1e-12" "qy~-1e-12:1e-12"
     "qz~-0.087155742748658:-0.087155742746658" "sigma_6<1e-9")
 ftk_cli_test(analyze.q_equals ARGS --dh "${_baselines}/pa10.csv" --q=0,0,90,154.16,90,0,0
@@ -126,20 +126,20 @@ ftk_cli_test(analyze.q_equals ARGS --dh "${_baselines}/pa10.csv" --q=0,0,90,154.
 
 # The 4-joint baseline's task from its '# task:' line: pose and σ from tests/apps/dh_reference.py.
 ftk_cli_test(analyze.4dof_task_from_file ARGS --dh "${_baselines}/4dof.csv"
-  HEADER "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3"
-  VALUES dof=4 task=position "x~0.410634505966430:0.410634505968430" "y~-0.500000000001:-0.499999999999"
-    "z~0.300236747650724:0.300236747652724" "sigma_1~1.465218035868801:1.465218035870801"
+  HEADER "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3"
+  VALUES dof=4 task=position "x_m~0.410634505966430:0.410634505968430" "y_m~-0.500000000001:-0.499999999999"
+    "z_m~0.300236747650724:0.300236747652724" "sigma_1~1.465218035868801:1.465218035870801"
     "sigma_2~0.964577421808825:0.964577421810825" "sigma_3~0.580724887516515:0.580724887518515")
 # --task overrides the file; a 6-row Jacobian of 4 joints has 4 singular values.
 ftk_cli_test(analyze.task_override ARGS --dh "${_baselines}/4dof.csv" --task pose
-  HEADER "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,sigma_4" VALUES task=pose)
+  HEADER "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,sigma_4" VALUES task=pose)
 ftk_cli_test(analyze.task_planar ARGS --dh "${_baselines}/8dof.csv" --task planar
-  HEADER "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2" VALUES dof=8 task=planar)
+  HEADER "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2" VALUES dof=8 task=planar)
 # The README's worked example, figured by hand there.
 ftk_cli_test(analyze.readme_example ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/data/planar_2link.csv"
-  --task planar HEADER "dof,task,x,y,z,qw,qx,qy,qz,sigma_1,sigma_2"
-  VALUES dof=2 "x~0.499999999999:0.500000000001" "y~0.999999999999:1.000000000001"
-    "z~-1e-12:1e-12" "qw~0.999999999999:1" "qz~-1e-12:1e-12"
+  --task planar HEADER "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2"
+  VALUES dof=2 "x_m~0.499999999999:0.500000000001" "y_m~0.999999999999:1.000000000001"
+    "z_m~-1e-12:1e-12" "qw~0.999999999999:1" "qz~-1e-12:1e-12"
     "sigma_1~1.144122805634369:1.144122805636369" "sigma_2~0.437016024447821:0.437016024449821")
 # More joints than the fixed-size range (1…10): the dynamic fallback.
 ftk_cli_test(analyze.dynamic_dof ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/data/twelve_joints.csv"
@@ -193,29 +193,29 @@ endif()
 set(_2pi "6.2331:6.28318530718")
 ftk_cli_test(analyze.full_pa10 ARGS --dh "${_baselines}/pa10.csv"
   HEADER "${_pose_header}"
-  VALUES "size~35.85:35.95" "optimal_size~43.9822:43.9823" "fraction~0.815:0.818" "manifolds>0"
-    "range_1~${_2pi}" "range_2~${_2pi}" "range_3~${_2pi}" "range_4~0:0.05" "range_5~${_2pi}"
-    "range_6~4.43:4.53" "range_7~${_2pi}" "theta_4=154.16" "theta_3=90")
+  VALUES "size_rad~35.85:35.95" "optimal_size_rad~43.9822:43.9823" "fraction~0.815:0.818" "manifolds>0"
+    "range_1_rad~${_2pi}" "range_2_rad~${_2pi}" "range_3_rad~${_2pi}" "range_4_rad~0:0.05" "range_5_rad~${_2pi}"
+    "range_6_rad~4.43:4.53" "range_7_rad~${_2pi}" "theta_4_deg=154.16" "theta_3_deg=90")
 ftk_cli_test(analyze.full_4dof ARGS --dh "${_baselines}/4dof.csv"
-  VALUES "size~14.62:14.72" "optimal_size~25.1327:25.1328" "manifolds>1" "range_1~${_2pi}"
-    "range_2~2.29:2.39" "range_3~2.17:2.27" "range_4~3.77:3.87" theta_4=145)
+  VALUES "size_rad~14.62:14.72" "optimal_size_rad~25.1327:25.1328" "manifolds>1" "range_1_rad~${_2pi}"
+    "range_2_rad~2.29:2.39" "range_3_rad~2.17:2.27" "range_4_rad~3.77:3.87" theta_4_deg=145)
 # The manifold through the table θ alone (no other IK solutions looked for).
 ftk_cli_test(analyze.table_manifold_4dof ARGS --dh "${_baselines}/4dof.csv" --ik-starts 0
-  VALUES "size~11.91:12.01" manifolds=1 "range_1~${_2pi}" "range_2~1.32:1.42" "range_3~2.17:2.27"
-    "range_4~2.04:2.14")
+  VALUES "size_rad~11.91:12.01" manifolds=1 "range_1_rad~${_2pi}" "range_2_rad~1.32:1.42" "range_3_rad~2.17:2.27"
+    "range_4_rad~2.04:2.14")
 # Redundancy 2: the locked-joint measure is the size; eq. 7 beside it.
 ftk_cli_test(analyze.locked_8dof ARGS --dh "${_baselines}/8dof.csv"
-  VALUES "size~41.80:41.90" "optimal_size~50.2654:50.2655" "range_1~${_2pi}" "range_2~3.88:3.98"
-    "range_3~${_2pi}" "range_4~4.11:4.21" "range_5~4.11:4.21" "range_6~${_2pi}" "range_7~4.42:4.52"
-    "range_8~${_2pi}" "size_eq7>0")
+  VALUES "size_rad~41.80:41.90" "optimal_size_rad~50.2654:50.2655" "range_1_rad~${_2pi}" "range_2_rad~3.88:3.98"
+    "range_3_rad~${_2pi}" "range_4_rad~4.11:4.21" "range_5_rad~4.11:4.21" "range_6_rad~${_2pi}" "range_7_rad~4.42:4.52"
+    "range_8_rad~${_2pi}" "size_eq7_rad>0")
 # --verify-locked: the locked-joint measure agrees with the tracer (redundancy 1).
 ftk_cli_test(analyze.verify_locked_pa10 ARGS --dh "${_baselines}/pa10.csv" --verify-locked
-  VALUES "size~35.85:35.95" "size_locked~35.85:35.95")
+  VALUES "size_rad~35.85:35.95" "size_locked_rad~35.85:35.95")
 ftk_cli_test(analyze.verify_locked_4dof ARGS --dh "${_baselines}/4dof.csv" --verify-locked
-  VALUES "size~14.62:14.72" "size_locked~14.62:14.72")
+  VALUES "size_rad~14.62:14.72" "size_locked_rad~14.62:14.72")
 # --find-max: the largest manifold anywhere, well above the source's claimed maximum 20.45.
 ftk_cli_test(analyze.find_max_4dof ARGS --dh "${_baselines}/4dof.csv" --find-max
-  VALUES "size>24.7" "fraction>0.98")
+  VALUES "size_rad>24.7" "fraction>0.98")
 # The same seed gives the same row, and not the row of the default seed 1: a --seed that were
 # ignored would give that one. Another seed draws other random starts, so --find-max ends at
 # another location.
@@ -226,16 +226,16 @@ ftk_cli_test(analyze.seed_matters ARGS --dh "${_baselines}/4dof.csv" --find-max 
   DIFFERENT_FROM --dh "${_baselines}/4dof.csv" --find-max --find-max-starts 40 --seed 4)
 # --trace: every sample, in the documented columns, with finite numbers.
 ftk_cli_test(analyze.trace_4dof ARGS --dh "${_baselines}/4dof.csv" --trace trace.csv
-  VALUES "size~14.62:14.72" FILE trace.csv
-  FILE_MATCHES "^manifold,branch,s,theta_1,theta_2,theta_3,theta_4,cond\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+\n")
+  VALUES "size_rad~14.62:14.72" FILE trace.csv
+  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,cond\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+\n")
 # Not redundant (6 rows, 4 joints): kinematic columns, a size of 0, said once on stderr.
 ftk_cli_test(analyze.not_redundant ARGS --dh "${_baselines}/4dof.csv" --task pose
-  VALUES size=0 range_1=0 STDERR "not redundant")
+  VALUES size_rad=0 range_1_rad=0 STDERR "not redundant")
 # A figure that cannot be computed is an empty cell, never inf or nan: the iiwa stretched out
 # (q = 0) is singular at every traced point, so no condition number is finite there.
 if(FTK_HAVE_URDF)
   ftk_cli_test(analyze.no_inf_min_cond ARGS --urdf "${PROJECT_SOURCE_DIR}/data/robots/kuka_iiwa7.urdf"
-    --limits VALUES "min_cond=" "size>0")
+    --limits VALUES "min_cond=" "size_rad>0")
 endif()
 # --trace naming the robot file (by another spelling) is a usage error; the file stays.
 ftk_cli_test(analyze.trace_is_input RC 2 ARGS --dh arm.csv --trace ./arm.csv
@@ -251,17 +251,17 @@ ftk_cli_test(analyze.trace_unwritable RC 4 ARGS --dh "${_baselines}/4dof.csv"
 # table (tests/apps/dh_reference.py, ±1e-12) and its manifolds (docs/theory.md §4: 14.67 and
 # the ranges, ±0.05).
 ftk_cli_test(analyze.modified_dh ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_modified.csv"
-  VALUES dof=4 task=position "x~0.410634505966430:0.410634505968430"
-    "y~-0.500000000001:-0.499999999999" "z~0.300236747650724:0.300236747652724"
+  VALUES dof=4 task=position "x_m~0.410634505966430:0.410634505968430"
+    "y_m~-0.500000000001:-0.499999999999" "z_m~0.300236747650724:0.300236747652724"
     "sigma_1~1.465218035868801:1.465218035870801" "sigma_3~0.580724887516515:0.580724887518515"
-    "size~14.62:14.72" "manifolds>1" "range_1~${_2pi}" "range_2~2.29:2.39" "range_3~2.17:2.27"
-    "range_4~3.77:3.87")
+    "size_rad~14.62:14.72" "manifolds>1" "range_1_rad~${_2pi}" "range_2_rad~2.29:2.39" "range_3_rad~2.17:2.27"
+    "range_4_rad~3.77:3.87")
 # The orientation task: the tool's orientation, its Jacobian and so every figure of the measure
 # do not depend on the link lengths a and d, so an arm with other ones measures the same.
 ftk_cli_test(analyze.orientation_ignores_lengths
-  ARGS --dh "${_baselines}/4dof.csv" --task orientation VALUES task=orientation "size>0"
+  ARGS --dh "${_baselines}/4dof.csv" --task orientation VALUES task=orientation "size_rad>0"
   SAME_AS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_other_lengths.csv" --task orientation
-  IGNORE x y z)
+  IGNORE x_m y_m z_m)
 # The orientation task through the measure, with a known answer: the joints 1 and 2 of
 # tests/apps/data/orientation_parallel.csv have parallel axes, so the orientation depends on
 # θ1 + θ2 only and every manifold is θ1 = t, θ2 = c − t with θ3, θ4 fixed (closed form, see the
@@ -270,14 +270,14 @@ ftk_cli_test(analyze.orientation_ignores_lengths
 # 2.72: the task decides.) The same table in modified DH (Craig's rows and a tool frame) is the
 # same arm: the same figures.
 set(_orientation_values dof=4 task=orientation
-  "x~1.007647405082355:1.007647405084355" "y~0.06215025830143965:0.06215025830343965"
-  "z~0.3707106781176548:0.3707106781196548" "qw~0.09904576054028762:0.09904576054228762"
+  "x_m~1.007647405082355:1.007647405084355" "y_m~0.06215025830143965:0.06215025830343965"
+  "z_m~0.3707106781176548:0.3707106781196548" "qw~0.09904576054028762:0.09904576054228762"
   "qx~-0.8923991008335228:-0.8923991008315228" "qy~-0.2391176183953345:-0.2391176183933345"
   "qz~-0.3696438106153861:-0.3696438106133861" "sigma_1~1.618033988748895:1.618033988750895"
   "sigma_2~0.999999999999:1.000000000001" "sigma_3~0.6180339887488948:0.6180339887508948"
-  "size~12.56637061435:12.56637061436" "optimal_size~25.1327412287:25.1327412288"
-  "range_1~6.283185307:6.28318530718" "range_2~6.283185307:6.28318530718" "range_3~0:1e-9"
-  "range_4~0:1e-9" "manifolds>0")
+  "size_rad~12.56637061435:12.56637061436" "optimal_size_rad~25.1327412287:25.1327412288"
+  "range_1_rad~6.283185307:6.28318530718" "range_2_rad~6.283185307:6.28318530718" "range_3_rad~0:1e-9"
+  "range_4_rad~0:1e-9" "manifolds>0")
 ftk_cli_test(analyze.orientation_parallel
   ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/orientation_parallel.csv"
   VALUES ${_orientation_values})
@@ -293,23 +293,24 @@ ftk_cli_test(analyze.kinematics_only ARGS --dh "${_baselines}/pa10.csv" --kinema
 # the whole circle of joint 1 and the optimum is 3·2π.
 set(_limits_planar "${PROJECT_SOURCE_DIR}/tests/data/limits_planar.csv")
 ftk_cli_test(analyze.limits_planar ARGS --dh "${_limits_planar}" --limits --verify-locked
-  VALUES limits=on "optimal_size~9.5993108:9.5993109" "size~1.39616:1.39636"
-         "range_1~0.69805:0.69815" "range_2~0:1e-6" "range_3~0.69805:0.69815"
-         "size_locked~1.3952:1.3972" "x~0.999999999999:1.000000000001")
+  VALUES limits=on "optimal_size_rad~9.5993108:9.5993109" "size_rad~1.39616:1.39636"
+         "range_1_rad~0.69805:0.69815" "range_2_rad~0:1e-6" "range_3_rad~0.69805:0.69815"
+         "size_locked_rad~1.3952:1.3972" "x_m~0.999999999999:1.000000000001")
 ftk_cli_test(analyze.limits_off_planar ARGS --dh "${_limits_planar}"
-  VALUES limits=off "optimal_size~18.849555:18.849556" "range_1~${_2pi}")
+  VALUES limits=off "optimal_size_rad~18.849555:18.849556" "range_1_rad~${_2pi}")
 ftk_cli_test(analyze.limits_none_in_file ARGS --dh "${_baselines}/4dof.csv" --limits
-  VALUES limits=on "optimal_size~25.1327:25.1328" "size~14.62:14.72" STDERR "gives no joint limits")
+  VALUES limits=on "optimal_size_rad~25.1327:25.1328" "size_rad~14.62:14.72" STDERR "gives no joint limits")
 
 # ---- ftk_design ---------------------------------------------------------------------------------
 set(_design "$<TARGET_FILE:ftk_design>")
-ftk_cli_test(design.help EXE "${_design}" ARGS --help STDOUT "--dh FILE.*--restarts.*--backend")
+ftk_cli_test(design.help EXE "${_design}" ARGS --help
+  STDOUT "--dh FILE.*--restarts.*--backend.*--format FORMAT.*Columns [^\n]*\n  design  +-  +1\.\.restarts\n.*\n  time_s  +s  +wall time[^\n]*\n.*\n  alpha_i_deg  +deg  +DH twist of joint i\n  a_i_m  +m  +DH length of joint i\n  d_i_m  +m  +DH offset of joint i\n.*Exit codes:")
 # The main job: the 4-joint baseline designed to the optimum 4·2π, confirmed by the locked-joint
 # measure.
 ftk_cli_test(design.4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
-  STDOUT "^design,seed,backend,status,size,optimal_size,fraction,"
-  VALUES design=1 status=optimal "fraction~0.999:1.0000001" "size_locked~25.08:25.1328"
-    "range_1~6.27:6.28318530718" "range_4~6.27:6.28318530718" limits=off)
+  STDOUT "^design,seed,backend,status,size_rad,optimal_size_rad,fraction,"
+  VALUES design=1 status=optimal "fraction~0.999:1.0000001" "size_locked_rad~25.08:25.1328"
+    "range_1_rad~6.27:6.28318530718" "range_4_rad~6.27:6.28318530718" limits=off)
 # --limits: the 4-joint baseline with limits on joints 1 and 4 (tests/data/4dof_limits.csv) is
 # designed towards the sum of the limit widths, 300° + 2·360° + 280°, and no range exceeds its
 # joint's width; the written design keeps the limits, and ftk_analyze --limits re-measures it at
@@ -317,14 +318,14 @@ ftk_cli_test(design.4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --q
 set(_4dof_limits "${PROJECT_SOURCE_DIR}/tests/data/4dof_limits.csv")
 ftk_cli_test(design.limits EXE "${_design}" SETUP design_limits
   ARGS --dh "${_4dof_limits}" --limits --quiet --out-dir out
-  VALUES status=optimal limits=on "optimal_size~22.6892802:22.6892803" "fraction~0.999:1.0000001"
-    "range_1<5.2359878" "range_4<4.8869220" "size_locked~22.64:22.6892803"
+  VALUES status=optimal limits=on "optimal_size_rad~22.6892802:22.6892803" "fraction~0.999:1.0000001"
+    "range_1_rad<5.2359878" "range_4_rad<4.8869220" "size_locked_rad~22.64:22.6892803"
   FILE out/design_1.csv FILE_MATCHES "min_deg,max_deg\n[^\n]*,-150,150\n")
 ftk_cli_test(analyze.design_limits FIXTURE design_limits
   ARGS --dh "${_cli_work}/design.limits/out/design_1.csv" --limits
-  VALUES limits=on "optimal_size~22.6892802:22.6892803" "size~22.666:22.6892803")
+  VALUES limits=on "optimal_size_rad~22.6892802:22.6892803" "size_rad~22.666:22.6892803")
 ftk_cli_test(design.limits_none_in_file EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --limits
-  --quiet --max-evaluations 2 VALUES limits=on "optimal_size~25.1327:25.1328" STDERR "gives no joint limits")
+  --quiet --max-evaluations 2 VALUES limits=on "optimal_size_rad~25.1327:25.1328" STDERR "gives no joint limits")
 # From the 7- and 8-joint baselines (issue 4: --seed 1 --restarts 2 --threads 2; measured: PA-10
 # 4 s, 8-joint 52 s on 2 cores), both restarts reach the optimum, and the written designs
 # re-measure there with ftk_analyze. No --time-limit, which would make the result depend on the
@@ -334,21 +335,21 @@ ftk_cli_test(design.pa10 EXE "${_design}" SETUP design_pa10 TIMEOUT 1200
     --out designs.csv --out-dir out
   FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
 ftk_cli_test(analyze.design_pa10 FIXTURE design_pa10 ARGS --dh "${_cli_work}/design.pa10/out/design_2.csv"
-  VALUES "size~43.938:43.9823" "optimal_size~43.9822:43.9823")
+  VALUES "size_rad~43.938:43.9823" "optimal_size_rad~43.9822:43.9823")
 ftk_cli_test(design.8dof EXE "${_design}" SETUP design_8dof TIMEOUT 3000
   ARGS --dh "${_baselines}/8dof.csv" --seed 1 --restarts 2 --threads 2 --quiet
     --out designs.csv --out-dir out
   FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
 ftk_cli_test(analyze.design_8dof FIXTURE design_8dof ARGS --dh "${_cli_work}/design.8dof/out/design_1.csv"
-  VALUES "size~50.215:50.2655" "optimal_size~50.2654:50.2655" "size_locked>0" "size_eq7>0")
+  VALUES "size_rad~50.215:50.2655" "optimal_size_rad~50.2654:50.2655" "size_locked_rad>0" "size_eq7_rad>0")
 # Same CSV whatever --threads is (timing columns aside).
 ftk_cli_test(design.threads EXE "${_design}"
   ARGS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 1 --seed 5 --quiet
   SAME_AS --dh "${_baselines}/4dof.csv" --restarts 3 --threads 2 --seed 5 --quiet
-  IGNORE seconds)
+  IGNORE time_s)
 # --out writes the CSV atomically; --max-evaluations is honoured.
 ftk_cli_test(design.out EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet --out designs.csv
-  FILE designs.csv FILE_MATCHES "^design,seed,backend,status,size,")
+  FILE designs.csv FILE_MATCHES "^design,seed,backend,status,size_rad,")
 ftk_cli_test(design.budget EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
   --max-evaluations 3 VALUES status=budget "evaluations~1:3")
 ftk_cli_test(design.bad_backend EXE "${_design}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
@@ -369,7 +370,8 @@ if(FTK_HAVE_NLOPT)
 endif()
 
 # r = 2 with another objective: the design's size is the figure ftk_analyze reports for the
-# written design, digit for digit: size_locked with --measure locked, size with --measure union.
+# written design, digit for digit: size_locked_rad with --measure locked, size_rad with --measure
+# union.
 foreach(_m locked union)
   ftk_cli_test(design.measure_${_m} EXE "${_design}" SETUP design_measure_${_m}
     ARGS --dh "${_baselines}/8dof.csv" --measure ${_m} --max-evaluations 3 --quiet
@@ -378,21 +380,88 @@ foreach(_m locked union)
 endforeach()
 ftk_cli_test(analyze.design_measure_locked FIXTURE design_measure_locked
   WORKDIR "${_cli_work}/design.measure_locked" ARGS --dh out/design_1.csv
-  SAME_VALUES "size_locked=designs.csv:size")
+  SAME_VALUES "size_locked_rad=designs.csv:size_rad")
 ftk_cli_test(analyze.design_measure_union FIXTURE design_measure_union
   WORKDIR "${_cli_work}/design.measure_union" ARGS --dh out/design_1.csv
-  SAME_VALUES "size=designs.csv:size" "size_locked=designs.csv:size_locked"
-    "size_eq7=designs.csv:size_eq7")
+  SAME_VALUES "size_rad=designs.csv:size_rad" "size_locked_rad=designs.csv:size_locked_rad"
+    "size_eq7_rad=designs.csv:size_eq7_rad")
 # A figure that was not computed is empty: redundancy 1 has no eq. 7 figure.
 ftk_cli_test(design.empty_cells EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
-  --max-evaluations 3 VALUES status=budget "size_eq7=" "size_locked=")
+  --max-evaluations 3 VALUES status=budget "size_eq7_rad=" "size_locked_rad=")
 
 # --time-limit: a limit shorter than any size evaluation (one drives the arm to a singularity and
 # traces its manifolds, far more than a nanosecond) ends the run right after the baseline is
 # measured, whatever the machine's speed: status budget after 1 evaluation. Without it the same
 # command goes on to the optimum (design.4dof).
 ftk_cli_test(design.time_limit EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --time-limit 1e-9
-  --quiet VALUES status=budget evaluations=1 "size>0")
+  --quiet VALUES status=budget evaluations=1 "size_rad>0")
+
+# ---- --format csv|json|table: the same cells, keyed or aligned ------------------------------------
+# tests/apps/check_format.py runs the tool twice, with --format csv and with the format under
+# test, and compares the two writers' outputs as Python's csv and json modules read them: the
+# same columns in the same order, every JSON number equal to the CSV cell's double, an empty cell
+# null, the table's cells aligned. --keys are the documented columns (README, --help).
+find_program(FTK_PYTHON3 python3)
+set(_check_format "${CMAKE_CURRENT_LIST_DIR}/check_format.py")
+set(_4dof_keys "dof,task,x_m,y_m,z_m,qw,qx,qy,qz,sigma_1,sigma_2,sigma_3,size_rad,optimal_size_rad,limits,fraction,manifolds,singular_points,min_cond,frac_cond_below,range_1_rad,range_2_rad,range_3_rad,range_4_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg")
+set(_design_keys "design,seed,backend,status,size_rad,optimal_size_rad,fraction,evaluations,time_s,min_cond,size_locked_rad,size_eq7_rad,range_1_rad,range_4_rad,theta_1_deg,theta_4_deg,alpha_1_deg,a_1_m,d_1_m,alpha_4_deg,a_4_m,d_4_m,limits")
+if(FTK_PYTHON3)
+  ftk_cli_test(analyze.format_json EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" --keys "${_4dof_keys}" json $<TARGET_FILE:ftk_analyze>
+      --dh "${_baselines}/4dof.csv"
+    STDOUT "^json: 1 row\\(s\\) of 28 columns agree with the CSV\n$")
+  ftk_cli_test(analyze.format_table EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" table $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/4dof.csv"
+    STDOUT "^table: 1 row\\(s\\) of 28 columns agree with the CSV\n$")
+  # Redundancy 1 with a budget of 3 evaluations: no eq. 7 figure and no locked-joint check, so
+  # size_eq7_rad and size_locked_rad are null (design.empty_cells: empty in the CSV).
+  ftk_cli_test(design.format_json EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" --array --keys "${_design_keys}" --null size_eq7_rad,size_locked_rad
+      --ignore time_s json $<TARGET_FILE:ftk_design> --dh "${_baselines}/4dof.csv"
+      --max-evaluations 3 --restarts 2 --quiet
+    STDOUT "^json: 2 row\\(s\\) of 33 columns agree with the CSV\n$")
+  ftk_cli_test(design.format_table EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" --ignore time_s table $<TARGET_FILE:ftk_design>
+      --dh "${_baselines}/4dof.csv" --max-evaluations 3 --restarts 2 --quiet
+    STDOUT "^table: 2 row\\(s\\) of 33 columns agree with the CSV\n$")
+  # The column tables of --help are README.md's, line for line.
+  ftk_cli_test(analyze.help_columns_in_readme EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" readme "${PROJECT_SOURCE_DIR}/README.md" $<TARGET_FILE:ftk_analyze>)
+  ftk_cli_test(design.help_columns_in_readme EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" readme "${PROJECT_SOURCE_DIR}/README.md" "${_design}")
+  if(FTK_HAVE_URDF)
+    # An empty figure is null: min_cond of the iiwa stretched out (analyze.no_inf_min_cond).
+    ftk_cli_test(analyze.format_json_null EXE "${FTK_PYTHON3}"
+      ARGS "${_check_format}" --null min_cond json $<TARGET_FILE:ftk_analyze>
+        --urdf "${PROJECT_SOURCE_DIR}/data/robots/kuka_iiwa7.urdf" --limits
+      STDOUT "^json: 1 row")
+  endif()
+endif()
+# The exact text, independently of the checker: one JSON object with the strings quoted and the
+# numbers bare; a single row transposed, names padded to the longest (sigma_6, 7 characters)
+# plus two blanks; --trace stays CSV whatever --format says.
+ftk_cli_test(analyze.format_json_text ARGS --dh "${_baselines}/pa10.csv" --kinematics-only
+  --format json
+  STDOUT "^\\{\"dof\": 7, \"task\": \"pose\", \"x_m\": -?[0-9][^,]*, \"y_m\": 0\\.41406655761657[0-9]*, \"z_m\": [^,]+, \"qw\": [^,]+, \"qx\": [^,]+, \"qy\": [^,]+, \"qz\": [^,]+, \"sigma_1\": 2\\.03214081088[0-9]*, \"sigma_2\": [^,]+, \"sigma_3\": [^,]+, \"sigma_4\": [^,]+, \"sigma_5\": [^,]+, \"sigma_6\": [^,}]+\\}\n$")
+ftk_cli_test(analyze.format_table_text ARGS --dh "${_baselines}/pa10.csv" --kinematics-only
+  --format table
+  STDOUT "^dof      7\ntask     pose\nx_m      [^ \n]+\ny_m      0\\.41406655761657[0-9]*\nz_m      [^ \n]+\nqw       [^ \n]+\nqx       [^ \n]+\nqy       [^ \n]+\nqz       [^ \n]+\nsigma_1  2\\.03214081088[0-9]*\nsigma_2  [^ \n]+\nsigma_3  [^ \n]+\nsigma_4  [^ \n]+\nsigma_5  [^ \n]+\nsigma_6  [^ \n]+\n$")
+ftk_cli_test(analyze.format_trace_stays_csv ARGS --dh "${_baselines}/4dof.csv" --format json
+  --trace trace.csv STDOUT "^\\{\"dof\": 4, \"task\": \"position\", " FILE trace.csv
+  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,")
+# ftk_design: an array of objects, also into --out; one design as a table is transposed (the
+# longest name, optimal_size_rad, is 16 characters); an empty figure shows as "-".
+ftk_cli_test(design.format_json_out EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+  --max-evaluations 3 --format json --out designs.json STDOUT "^$" FILE designs.json
+  FILE_MATCHES "^\\[\n \\{\"design\": 1, \"seed\": 1, \"backend\": \"coordinate\", \"status\": \"budget\", \"size_rad\": [0-9][^,]*, [^\n]*\"size_locked_rad\": null, \"size_eq7_rad\": null, [^\n]*\"limits\": \"off\"\\}\n\\]\n$")
+ftk_cli_test(design.format_table_text EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+  --max-evaluations 3 --format table
+  STDOUT "^design            1\nseed              1\nbackend           coordinate\nstatus            budget\nsize_rad          [0-9][^ \n]*\noptimal_size_rad  25\\.13274122871834[0-9]*\n.*\nsize_locked_rad   -\nsize_eq7_rad      -\n.*\nlimits            off\n$")
+# A --format that is not one of the three is a usage error.
+ftk_cli_test(analyze.bad_format RC 2 ARGS --dh "${_baselines}/4dof.csv" --format xml STDOUT "^$"
+  STDERR "^ftk_analyze: --format: xml not in")
+ftk_cli_test(design.bad_format EXE "${_design}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
+  --format yaml STDOUT "^$" STDERR "^ftk_design: --format: yaml not in")
 
 # ---- output safety: exit code 4, outputs that are the input, --out-dir all or nothing ------------
 ftk_cli_test(design.out_unwritable EXE "${_design}" RC 4
@@ -434,9 +503,9 @@ foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
   set_tests_properties(cli.design.signal_${_name} PROPERTIES TIMEOUT 120)
 endforeach()
 # --measure union for r = 2: the objective is the size itself, so a run interrupted before its
-# final measure keeps the locked-joint figure (size_locked, the 11th column, not empty); with the
-# default eq. 7 objective (a --measure that were ignored) it would be empty (README). The signal
-# comes 8 s after the start, when the baseline's own measure (about 2 s) is done.
+# final measure keeps the locked-joint figure (size_locked_rad, the 11th column, not empty); with
+# the default eq. 7 objective (a --measure that were ignored) it would be empty (README). The
+# signal comes 8 s after the start, when the baseline's own measure (about 2 s) is done.
 add_test(NAME cli.design.signal_measure_union
   COMMAND sh "${_signal}" 5 INT 8 1 "${_cli_work}/design.signal_measure_union" designs.csv
     "^1,1,coordinate,interrupted,([^,]*,){6}[0-9]" $<TARGET_FILE:ftk_design>
@@ -469,8 +538,8 @@ if(FTK_HAVE_URDF)
   # mounted turned by -22.5 deg with its tool centre point, prismatic fingers beside the tcp.
   set(_iiwa_q "20,-35,50,-70,30,45,-15")
   set(_iiwa_values dof=7 task=pose
-    "x~-0.1795748926475778:-0.1795748926455778" "y~0.4599651188913389:0.4599651188933389"
-    "z~0.8938973285348041:0.8938973285368041" "qw~0.6208058224799003:0.6208058224819003"
+    "x_m~-0.1795748926475778:-0.1795748926455778" "y_m~0.4599651188913389:0.4599651188933389"
+    "z_m~0.8938973285348041:0.8938973285368041" "qw~0.6208058224799003:0.6208058224819003"
     "qx~-0.6605887724665486:-0.6605887724645486" "qy~0.3418032974632161:0.3418032974652161"
     "qz~0.2477763312109648:0.2477763312129648" "sigma_1~1.823748744792695:1.823748744794695"
     "sigma_2~1.656937832294462:1.656937832296462" "sigma_3~1.405137123775059:1.405137123777059"
@@ -489,24 +558,24 @@ if(FTK_HAVE_URDF)
     HEADER "${_pose_header}" VALUES ${_iiwa_values})
   # ...the same full measure, digit for digit...
   ftk_cli_test(analyze.urdf_measure_same_as_dh FIXTURE iiwa_csv
-    ARGS --urdf "${_iiwa}" --q ${_iiwa_q} VALUES "size>0" "manifolds>0"
+    ARGS --urdf "${_iiwa}" --q ${_iiwa_q} VALUES "size_rad>0" "manifolds>0"
     SAME_AS --dh "${_iiwa_csv}" --q ${_iiwa_q})
   # --limits takes the URDF's limits: the optimum is their widths, 2·(3·170 + 3·120 + 175)° =
   # 2090°, and each range stays within its joint's width (joint 4, the elbow of this S-R-S arm,
   # is fixed on a self-motion manifold).
   ftk_cli_test(analyze.urdf_limits ARGS --urdf "${_iiwa}" --q ${_iiwa_q} --limits
-    VALUES limits=on "optimal_size~36.4773813:36.4773814" "range_1<5.9342" "range_2<4.1888"
-           "range_4~0:1e-6" "range_7<6.1087" "size>0")
+    VALUES limits=on "optimal_size_rad~36.4773813:36.4773814" "range_1_rad<5.9342" "range_2_rad<4.1888"
+           "range_4_rad~0:1e-6" "range_7_rad<6.1087" "size_rad>0")
   # ...and ftk_design takes it as it takes the URDF.
   ftk_cli_test(design.urdf_to_dh_baseline EXE "${_design}" FIXTURE iiwa_csv
     ARGS --dh "${_iiwa_csv}" --max-evaluations 3 --quiet
-    SAME_AS --urdf "${_iiwa}" --max-evaluations 3 --quiet IGNORE seconds)
+    SAME_AS --urdf "${_iiwa}" --max-evaluations 3 --quiet IGNORE time_s)
   # A chain with a rotated mount (# base:), skew, parallel and intersecting axes and a turned
   # tool frame (# tool:): both paths within 1e-12 of the URDF's own kinematics.
   set(_awkward_q "10,20,30,40,50,60,70")
   set(_awkward_values dof=7
-    "x~0.7770595356019093:0.7770595356039093" "y~-0.04060458888222637:-0.04060458888022637"
-    "z~1.252281411150703:1.252281411152703" "qw~0.714682644095843:0.714682644097843"
+    "x_m~0.7770595356019093:0.7770595356039093" "y_m~-0.04060458888222637:-0.04060458888022637"
+    "z_m~1.252281411150703:1.252281411152703" "qw~0.714682644095843:0.714682644097843"
     "qx~-0.007336178100685031:-0.007336178098685031" "qy~0.289062412402054:0.289062412404054"
     "qz~-0.6368813236817637:-0.6368813236797637" "sigma_1~2.20755334568061:2.20755334568261"
     "sigma_2~1.517964802521703:1.517964802523703" "sigma_3~1.165850634796913:1.165850634798913"
@@ -527,11 +596,11 @@ if(FTK_HAVE_URDF)
     STDOUT "\n# task: pose\nalpha_deg,a_m,d_m,theta_deg\n-90,0,0,0\n90,0,0,0\n-90,0,0\\.45,90\n90,0,0,154\\.16\n-90,0,0\\.5,90\n90,0,0,0\n0,0,0\\.45,0\n$")
   # An explicit tip resolves a branch; shipped robots are found by name from anywhere.
   ftk_cli_test(analyze.urdf_branch_tip ARGS --urdf "${_urdf_data}/branch.urdf" --tip right_hand
-    --kinematics-only VALUES dof=2 "x~0.299999999999:0.300000000001" "y~-0.200000000001:-0.199999999999")
+    --kinematics-only VALUES dof=2 "x_m~0.299999999999:0.300000000001" "y_m~-0.200000000001:-0.199999999999")
   ftk_cli_test(analyze.robot_lookup_source ARGS --urdf robots/kuka_iiwa7.urdf --q ${_iiwa_q}
     --kinematics-only VALUES ${_iiwa_values})
   ftk_cli_test(analyze.robot_lookup_bare_name ARGS --urdf kuka_iiwa7.urdf --kinematics-only
-    VALUES dof=7 "z~1.369399999999:1.369400000001")
+    VALUES dof=7 "z_m~1.369399999999:1.369400000001")
 
   # Every malformed or unsupported file: exit code 3, the file (and line:column where there is
   # one) in the message, nothing on stdout.

@@ -14,6 +14,6 @@ def print_pose_and_sigma(T, p, sigma):
     x = mp.sign(R[2, 1] - R[1, 2]) * x if x else x
     y = mp.sign(R[0, 2] - R[2, 0]) * y if y else y
     z = mp.sign(R[1, 0] - R[0, 1]) * z if z else z
-    for name, v in [("x", p[0]), ("y", p[1]), ("z", p[2]), ("qw", w), ("qx", x), ("qy", y),
+    for name, v in [("x_m", p[0]), ("y_m", p[1]), ("z_m", p[2]), ("qw", w), ("qx", x), ("qy", y),
                     ("qz", z)] + [("sigma_%d" % (i + 1), s) for i, s in enumerate(sigma)]:
         print("%-8s %s" % (name, mp.nstr(v, 16)))

@@ -192,7 +192,7 @@ if(DEFINED EXPECT_HEADER OR DEFINED EXPECT_VALUES)
     list(GET _lines 1 _row)
     # The first form's columns come first, exactly; the manifold measure's columns follow.
     if(DEFINED EXPECT_HEADER AND NOT _header STREQUAL EXPECT_HEADER
-       AND NOT _header MATCHES "^${EXPECT_HEADER},size,")
+       AND NOT _header MATCHES "^${EXPECT_HEADER},size_rad,")
       string(APPEND _failures "header '${_header}', expected '${EXPECT_HEADER}' first\n")
     endif()
     string(REPLACE "," ";" _names "${_header}")
