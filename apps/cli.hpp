@@ -199,12 +199,15 @@ inline CLI::Option* add_list(CLI::App& app, const std::string& name,
       });
 }
 
-/// The robot as read: its DH table, the file it came from (resolved) and, for the comment of a
-/// written table, which part of that file it is.
+/// The robot as read: its DH table (and its convention), the file it came from (resolved) and,
+/// for the comment of a written table, which part of that file it is; for a URDF, the robot's
+/// name and the chain's end links, which the summary echoes.
 struct Robot {
   DhTable table;
   std::string file;
   std::string description;
+  bool urdf = false;
+  std::string robot_name, base_link, tip_link;
 };
 
 /// The options every tool has: the robot (--dh/--urdf/--base/--tip), --task, --seed, --limits.
@@ -274,6 +277,10 @@ struct CommonOptions {
     robot.file = resolve_data_file(urdf_path, argv0);
     const urdf::Chain chain = urdf::read_chain(robot.file, base_link, tip_link);
     robot.table = urdf::to_dh_table(chain);
+    robot.urdf = true;
+    robot.robot_name = chain.robot_name;
+    robot.base_link = chain.base_link;
+    robot.tip_link = chain.tip_link;
     robot.description = "the chain from link '" + chain.base_link + "' to link '" + chain.tip_link +
                         "' of " + robot.file + " (robot '" + chain.robot_name + "')";
     return robot;

@@ -17,7 +17,10 @@
 
 #include "cli.hpp"
 #include "ftk/analyze.hpp"
+#include "ftk/measure/joint_limits.hpp"
 #include "ftk/version.hpp"
+#include "progress.hpp"
+#include "summary.hpp"
 
 namespace {
 
@@ -59,6 +62,7 @@ struct Cli {
   ftk::app::CommonOptions common;
   std::string q_degrees;  // split in configuration(), where an empty angle is an error
   bool kinematics_only = false, verify_locked = false, to_dh = false, find_max = false;
+  bool quiet = false;
   double locked_step_deg = 1.0, cond_threshold = 10;
   int ik_starts = 32, find_max_starts = 2000;
   std::string trace_path;
@@ -104,6 +108,18 @@ struct Cli {
     ftk::app::add_checked(app, "--find-max-starts", find_max_starts, "Random starts of --find-max",
                           CLI::Range(1, 10000000));
     for (CLI::Option* o : measure_only) to_dh_flag->excludes(o);
+    app.add_flag("--quiet", quiet,
+                 "No summary and no progress lines on standard error (warnings stay)");
+  }
+
+  /// Where the configuration measured comes from (--find-max moves it only for a redundant task).
+  ftk::app::ConfigurationSource source(const ftk::app::Robot& robot,
+                                       const ftk::AnalyzeResult& r) const {
+    if (find_max && !kinematics_only && r.redundancy > 0)
+      return ftk::app::ConfigurationSource::find_max;
+    if (!CLI::detail::trim_copy(q_degrees).empty()) return ftk::app::ConfigurationSource::q_option;
+    return robot.urdf ? ftk::app::ConfigurationSource::urdf_zero
+                      : ftk::app::ConfigurationSource::table;
   }
 
   /// The configuration to measure [rad]: --q, else the table's.
@@ -224,7 +240,17 @@ int run(const Cli& cli, const char* argv0) {
   const Eigen::VectorXd q = cli.configuration(robot.table);
   if (cli.to_dh) return print_dh(robot, q, cli);
   cli.common.warn_unlimited("ftk_analyze", robot.table);
-  const ftk::AnalyzeResult result = ftk::analyze(robot.table, q, cli.options(&stop));
+  ftk::Progress progress;
+  ftk::AnalyzeOptions options = cli.options(&stop);
+  options.progress = &progress;
+  ftk::AnalyzeResult result;
+  {
+    const double optimum =
+        ftk::JointLimits(ftk::Model<>(robot.table), cli.common.limits).optimum(robot.table.dof());
+    ftk::app::Heartbeat heartbeat(!cli.quiet,
+                                  ftk::app::analyze_beat("ftk_analyze", progress, optimum));
+    result = ftk::analyze(robot.table, q, options);
+  }
   warn(result);
   CsvRow row;
   add_kinematics(row, result);
@@ -232,6 +258,9 @@ int run(const Cli& cli, const char* argv0) {
   if (result.size && !cli.trace_path.empty())
     ftk::app::write_output(cli.trace_path, format_trace(result.size->traced, result.dof));
   ftk::app::write_output("", ftk::app::format_csv({row}));
+  if (!cli.quiet)
+    std::cerr << ftk::app::analyze_summary("ftk_analyze", robot, result, cli.source(robot, result),
+                                           cli.find_max_starts, cli.common.limits);
   return ftk::app::finished_exit_code();
 }
 

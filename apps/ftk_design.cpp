@@ -4,14 +4,9 @@
 //
 // ftk::design::run (ftk/design/run.hpp) designs; this file maps options to RunOptions and the
 // designs to rows and files.
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -22,6 +17,8 @@
 #include "ftk/io/urdf_writer.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/version.hpp"
+#include "progress.hpp"
+#include "summary.hpp"
 #ifdef FTK_HAVE_NLOPT
 #include "ftk/design/nlopt/run.hpp"
 #endif
@@ -98,7 +95,8 @@ struct Cli {
     app.add_option("--out-dir", out_dir,
                    "Also write each design as design_K.csv and design_K.urdf here")
         ->type_name("DIR");
-    app.add_flag("--quiet", quiet, "No progress line on standard error");
+    app.add_flag("--quiet", quiet,
+                 "No progress lines and no summary on standard error (warnings stay)");
   }
 
   void add_backend_option(CLI::App& app) {
@@ -164,17 +162,6 @@ struct Cli {
     return r;
   }
 };
-
-/// The progress line on a terminal: restarts done, best size of the optimum, seconds.
-std::function<void(int, double)> progress_line(int restarts, double optimal_size) {
-  const auto t0 = std::chrono::steady_clock::now();
-  return [=](int done, double best) {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "\rftk_design: %d/%d restarts done, best size %.4f of %.4f, %.1f s", done,
-                 restarts, best, optimal_size, s);
-    std::fflush(stderr);
-  };
-}
 
 /// One design's row: how it was found, its size, ranges, singular configuration and table. A
 /// run that measured no design (failed, or stopped during its first measure) has empty figures.
@@ -255,20 +242,26 @@ int run(const Cli& cli, const char* argv0) {
     throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
   ftk::design::RunOptions options = cli.run_options(table, &stop);
   cli.common.warn_unlimited("ftk_design", table);
-  const bool progress = !cli.quiet && isatty(STDERR_FILENO);
-  if (progress)
-    options.batch.progress = progress_line(
-        cli.restarts,
-        ftk::JointLimits(ftk::Model<>(table), cli.common.limits).optimum(table.dof()));
-
-  const std::vector<ftk::design::BatchDesign> designs = ftk::design::run(table, options);
-  if (progress) std::fputc('\n', stderr);
+  ftk::Progress progress;
+  options.design.progress = &progress;
+  std::vector<ftk::design::BatchDesign> designs;
+  {
+    const double optimum =
+        ftk::JointLimits(ftk::Model<>(table), cli.common.limits).optimum(table.dof());
+    ftk::app::Heartbeat heartbeat(!cli.quiet, ftk::app::design_beat("ftk_design", progress, optimum,
+                                                                    cli.time_limit, cli.threads));
+    designs = ftk::design::run(table, options);
+  }
 
   std::vector<CsvRow> rows;
   for (std::size_t k = 0; k < designs.size(); ++k)
     rows.push_back(design_row(static_cast<int>(k), designs[k], table.dof(), cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   ftk::app::write_output(cli.out_path, ftk::app::format_csv(rows));
+  if (!cli.quiet)
+    std::cerr << ftk::app::design_summary("ftk_design", robot,
+                                          ftk::detail::resolve_task(table, cli.common.task),
+                                          designs, progress, cli.common.limits);
   return ftk::app::finished_exit_code();
 }
 

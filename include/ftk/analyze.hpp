@@ -19,6 +19,7 @@
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/progress.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk {
@@ -37,6 +38,9 @@ struct AnalyzeOptions {
   /// Set (e.g. from SIGINT) to end the work early: find_max's search stops and the best
   /// location so far is measured, and a measure under way stops (size->interrupted).
   StopFlag stop = nullptr;
+  /// Counters for a watcher (ftk/progress.hpp): find_max's starts done of total and the
+  /// largest screened size so far.
+  Progress* progress = nullptr;
 };
 
 struct AnalyzeResult {

@@ -609,3 +609,54 @@ else()
   ftk_cli_test(design.urdf_not_built EXE "${_design}" RC 2 ARGS --urdf robot.urdf STDOUT "^$"
     STDERR "^ftk_design: --urdf: this ftk_design was built without URDF support")
 endif()
+
+# ---- the summary and the progress lines on stderr (--quiet: neither) ---------------------------
+# The 4-joint baseline at its table configuration: the configuration as the table gives it in
+# degrees, then one line per joint with the ranges of docs/theory.md §4 (2π, 2.34, 2.22, 3.82 rad
+# = 360, 134.1, 127.2, 218.9 deg, ±0.05 rad as analyze.full_4dof), the size 14.67 of 4·2π, and
+# joints 2-4 named as the ones short of their full circle.
+set(_joint_full "\\[####################\\]  360\\.0 of 360\\.0 deg  100\\.0 %")
+ftk_cli_test(analyze.summary_4dof ARGS --dh "${_baselines}/4dof.csv"
+  VALUES "size~14.62:14.72"
+  STDERR "^ftk_analyze: [^\n]*/4dof\\.csv\n  4 joints, task position \\(m = 3, redundancy 1\\), standard DH\n  configuration \\[deg\\]: 0, 180, 180, 145 \\(the table's theta_deg column\\)\n  task Jacobian: rank 3 of 3, [^\n]*\n  size: 14\\.(6[2-9]|7[0-2]) of 25\\.13 rad \\(58\\.[0-9] %\\)\n    joint 1  ${_joint_full}\n    joint 2  \\[#*-*\\]  13[1-6]\\.[0-9] of 360\\.0 deg   3[678]\\.[0-9] %\n    joint 3  \\[#*-*\\]  1(2[4-9]|30)\\.[0-9] of 360\\.0 deg   3[4-6]\\.[0-9] %\n    joint 4  \\[#*-*\\]  2(1[6-9]|2[01])\\.[0-9] of 360\\.0 deg   6[01]\\.[0-9] %\n  fault tolerance limited by joints 2, 3 and 4 \\(below 99 % of the range\\)\n$")
+# --quiet: the same row, nothing on stderr.
+ftk_cli_test(analyze.quiet ARGS --dh "${_baselines}/4dof.csv" --quiet VALUES "size~14.62:14.72"
+  STDERR "^$")
+ftk_cli_test(design.quiet EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
+  --max-evaluations 3 VALUES status=budget STDERR "^$")
+# --q is named as the source; the summary's degrees are the row's theta columns.
+ftk_cli_test(analyze.summary_q ARGS --dh "${_baselines}/4dof.csv" --q 10,-20.5,30,0 --kinematics-only
+  STDERR "\n  configuration \\[deg\\]: 10, -20\\.5, 30, 0 \\(--q\\)\n")
+# The 4-joint design: optimal, every joint at its full circle (docs/theory.md §3: the optimum
+# 4·2π; the tolerance 1e-3 of 25.13 rad leaves at most 0.36 deg to any one joint), one restart.
+set(_joint_optimal "\\[####################\\]  3(59\\.[6-9]|60\\.0) of 360\\.0 deg +(99\\.9|100\\.0) %")
+ftk_cli_test(design.summary_4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv"
+  VALUES status=optimal
+  STDERR "^ftk_design: [^\n]*/4dof\\.csv\n  4 joints, task position \\(m = 3, redundancy 1\\), standard DH\n  restarts: 1 of 1 run, [1-9][0-9]* evaluations, 1 distinct design\n    optimal: +1 design\n  best design: design 1 \\(seed 1, optimal\\)\n  its singular configuration \\[deg\\]: [^\n]*\n  task Jacobian: rank 2 of 3, [^\n]*singular[^\n]*\n  size: 25\\.1[0-3] of 25\\.13 rad \\((99\\.9|100\\.0) %\\)\n    joint 1  ${_joint_optimal}\n    joint 2  ${_joint_optimal}\n    joint 3  ${_joint_optimal}\n    joint 4  ${_joint_optimal}\n  every joint covers at least 99 % of its range: fault tolerant at this location\n$")
+if(FTK_HAVE_URDF)
+  # A URDF without --q: the chain taken, and the URDF zero said to be the configuration. There
+  # the iiwa stands stretched out: joints 1, 3, 5 and 7 on one vertical line through the tool,
+  # joints 2, 4 and 6 parallel, so the task Jacobian has rank 1 + 2 = 3 (closed form), and the
+  # zero lies inside the URDF's limits.
+  ftk_cli_test(analyze.summary_urdf_zero ARGS --urdf "${_iiwa}" --kinematics-only
+    STDERR "^ftk_analyze: [^\n]*/kuka_iiwa7\\.urdf, robot 'kuka_iiwa7', chain world → tcp\n  7 joints, task pose \\(m = 6, redundancy 1\\), standard DH \\(converted from the URDF\\)\n  configuration \\[deg\\]: 0, 0, 0, 0, 0, 0, 0 \\(the URDF zero: every joint at 0; --q or --find-max measure elsewhere\\)\n  task Jacobian: rank 3 of 6, [^\n]*: exactly singular\n  joint limits: inside \\(not applied; --limits applies them\\)\n$")
+endif()
+# Progress on a stderr that is not a terminal: a line within 3 s of the start of a long design
+# (the 8-joint baseline, 5 s per restart), of a long --find-max and of a long measure (both
+# interrupted once the line is seen).
+set(_progress "${CMAKE_CURRENT_LIST_DIR}/run_progress.sh")
+add_test(NAME cli.design.progress
+  COMMAND sh "${_progress}" 3 0 300 "${_cli_work}/design.progress"
+    "^ftk_design: 0 of 1 restarts done, [0-9]+ evaluations(, best [0-9.]+ of 50\\.27 rad)?, [0-9] s elapsed, at most about [0-9]+ s left$"
+    $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv" --time-limit 5 --out designs.csv)
+set_tests_properties(cli.design.progress PROPERTIES TIMEOUT 400)
+add_test(NAME cli.analyze.progress_find_max
+  COMMAND sh "${_progress}" 3 5 60 "${_cli_work}/analyze.progress_find_max"
+    "^ftk_analyze: --find-max: [0-9]+ of 1000000 starts"
+    $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/8dof.csv" --find-max --find-max-starts 1000000)
+set_tests_properties(cli.analyze.progress_find_max PROPERTIES TIMEOUT 120)
+add_test(NAME cli.analyze.progress_measure
+  COMMAND sh "${_progress}" 3 5 60 "${_cli_work}/analyze.progress_measure"
+    "^ftk_analyze: measuring, [0-9] s elapsed$"
+    $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/pa10.csv" --ik-starts 1000000)
+set_tests_properties(cli.analyze.progress_measure PROPERTIES TIMEOUT 120)

@@ -18,6 +18,7 @@
 #include "ftk/design/best_design.hpp"
 #include "ftk/design/design_space.hpp"
 #include "ftk/math.hpp"
+#include "ftk/progress.hpp"
 #include "ftk/random.hpp"
 
 namespace ftk::design {
@@ -26,7 +27,8 @@ struct BatchOptions {
   int restarts = 1;
   int threads = 1;
   double duplicate_tolerance = 1e-3;  ///< designs closer than this in every entry of p are one
-  /// Called (under a lock) after each restart: restarts done, best size so far.
+  /// Called (under a lock) after each restart: restarts done, best size so far. For a watcher
+  /// on another thread, DesignOptions::progress counts the same and the evaluations.
   std::function<void(int, double)> progress;
 };
 
@@ -64,6 +66,8 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
   std::vector<bool> ran(restarts, false);  // written under the lock
   std::atomic<int> next{0};
   std::mutex lock;
+  Progress* progress = options.progress;
+  if (progress != nullptr) progress->total.store(restarts, std::memory_order_relaxed);
   int done = 0;
   double best = 0;
   const auto worker = [&] {
@@ -85,6 +89,10 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
       ran[k] = true;
       ++done;
       best = std::max(best, out[k].result.size);
+      if (progress != nullptr) {
+        progress->offer_best(out[k].result.size);
+        progress->done.fetch_add(1, std::memory_order_relaxed);
+      }
       if (batch.progress) batch.progress(done, best);
     }
   };

@@ -53,6 +53,7 @@ class BestDesign {
     } else {
       optimal_ = false;
     }
+    if (options_->progress != nullptr) options_->progress->offer_best(result_.size);
     return true;
   }
 

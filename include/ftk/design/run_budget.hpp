@@ -28,9 +28,13 @@ class Budget {
       : max_evaluations_(options.max_evaluations),
         time_limit_(options.time_limit),
         stop_(options.stop),
+        progress_(options.progress),
         t0_(std::chrono::steady_clock::now()) {}
 
-  void count_evaluation() { ++evaluations_; }
+  void count_evaluation() {
+    ++evaluations_;
+    if (progress_ != nullptr) progress_->evaluations.fetch_add(1, std::memory_order_relaxed);
+  }
   long evaluations() const { return evaluations_; }
   long evaluations_left() const { return max_evaluations_ - evaluations_; }
 
@@ -56,6 +60,7 @@ class Budget {
   long max_evaluations_;
   double time_limit_;
   StopFlag stop_;
+  Progress* progress_;
   std::chrono::steady_clock::time_point t0_;
   long evaluations_ = 0;
 };

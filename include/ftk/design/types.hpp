@@ -7,6 +7,7 @@
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/progress.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk::design {
@@ -48,6 +49,8 @@ struct DesignOptions {
   std::uint64_t seed = 1;
   bool confirm_locked = true;  ///< r = 1: cross-check an optimal design by the locked measure
   StopFlag stop = nullptr;     ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
+  /// Counters for a watcher (ftk/progress.hpp): evaluations, restarts done of total, best size.
+  Progress* progress = nullptr;
 };
 
 struct DesignResult {

@@ -36,13 +36,23 @@ Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
   if (n - TaskTraits<T>::m >= 2) screening.method = SizeMethod::eq7;
   double best = -1;
   Eigen::Matrix<double, N, 1> best_q = q;
+  Progress* const progress = options.progress;
+  if (progress != nullptr) progress->total.store(options.find_max, std::memory_order_relaxed);
+  const auto start_done = [progress] {
+    if (progress != nullptr) progress->done.fetch_add(1, std::memory_order_relaxed);
+  };
   for (int k = 0; k < options.find_max; ++k) {
     if ((interrupted = stop_requested(options.stop))) break;
     Eigen::Matrix<double, N, 1> start = rng.configuration<N>(n);
-    if (!drive_to_singularity<T, N>(model, start, options.singular).converged()) continue;
+    if (!drive_to_singularity<T, N>(model, start, options.singular).converged()) {
+      start_done();
+      continue;
+    }
     for (int i = 0; i < n; ++i) start[i] = wrap_angle(start[i]);
     SizeResult r = measure_size<T, N>(model, start, screening);
     if (r.interrupted) continue;  // the loop ends at its next check
+    start_done();
+    if (progress != nullptr) progress->offer_best(r.size);
     if (r.size > best) {
       best = r.size;
       best_q = start;

@@ -1,0 +1,234 @@
+// The summary a person reads on stderr after a run (the CSV on stdout is for programs): which
+// robot and chain, the configuration measured and why, whether it is singular and inside the
+// joint limits, the size against its optimum and one line per joint with its coverage, and the
+// joints that keep the arm from being optimally fault tolerant (docs/theory.md §1, §3).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "ftk/analyze.hpp"
+#include "ftk/design/batch.hpp"
+#include "ftk/design/types.hpp"
+#include "ftk/kinematics/dh_table.hpp"
+#include "ftk/kinematics/model.hpp"
+#include "ftk/kinematics/task.hpp"
+#include "ftk/math.hpp"
+#include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/size.hpp"
+#include "ftk/progress.hpp"
+
+namespace ftk::app {
+
+/// Where the configuration measured came from.
+enum class ConfigurationSource {
+  table,      ///< the DH table's theta_deg column
+  q_option,   ///< --q
+  urdf_zero,  ///< a URDF chain without --q: every joint at 0
+  find_max,   ///< the largest location --find-max found
+};
+
+/// Below this σ_min/σ_1 a Jacobian counts as exactly singular: rounding of an exact
+/// singularity leaves ~1e-16.
+inline constexpr double kExactlySingular = 1e-12;
+/// Below this σ_i/σ_1 a singular value counts as zero (the rank): above the tolerance 1e-10 to
+/// which a configuration is driven to a singularity (SingularityOptions), so that the designer's
+/// singular configurations count as singular.
+inline constexpr double kSingular = 1e-9;
+/// A joint covering less than this share of its range limits fault tolerance.
+inline constexpr double kFullCoverage = 0.99;
+
+namespace detail {
+
+/// printf into a std::string.
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, args...);
+  return text;
+}
+
+/// An angle in degrees as a person reads it: at most 4 decimals, no trailing zeros.
+inline std::string degrees(double radians) {
+  std::string s = format("%.4f", rad_to_deg(radians));
+  s.erase(s.find_last_not_of('0') + 1);
+  if (s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
+}
+
+inline std::string joint_list(const std::vector<int>& joints) {
+  std::string s;
+  for (std::size_t k = 0; k < joints.size(); ++k)
+    s += (k == 0 ? "" : k + 1 == joints.size() ? " and " : ", ") + std::to_string(joints[k] + 1);
+  return s;
+}
+
+}  // namespace detail
+
+/// "file, robot 'name', chain base → tip" and "n joints, task T (m = 3, redundancy 1),
+/// standard DH".
+inline std::string robot_summary(const Robot& robot, Task task, int dof) {
+  std::string s = robot.file;
+  if (robot.urdf)
+    s += ", robot '" + robot.robot_name + "', chain " + robot.base_link + " \u2192 " +
+         robot.tip_link;
+  const int m = task_dim(task);
+  s += detail::format("\n  %d joints, task %s (m = %d, redundancy %d), %s DH", dof, to_string(task),
+                      m, dof - m, to_string(robot.table.convention));
+  if (robot.urdf) s += " (converted from the URDF)";
+  return s + "\n";
+}
+
+/// Why the configuration was measured, as the summary says it.
+inline std::string configuration_reason(ConfigurationSource source, int find_max_starts) {
+  switch (source) {
+    case ConfigurationSource::table:
+      return "the table's theta_deg column";
+    case ConfigurationSource::q_option:
+      return "--q";
+    case ConfigurationSource::urdf_zero:
+      return "the URDF zero: every joint at 0; --q or --find-max measure elsewhere";
+    case ConfigurationSource::find_max:
+      return detail::format("the largest location --find-max found from %d starts",
+                            find_max_starts);
+  }
+  return "";
+}
+
+/// "configuration [deg]: 0, 90, ... (reason)".
+inline std::string configuration_summary(const Eigen::VectorXd& q, const std::string& label,
+                                         const std::string& reason) {
+  std::string s = "  " + label + " [deg]: ";
+  for (int i = 0; i < q.size(); ++i) s += (i ? ", " : "") + detail::degrees(q[i]);
+  return s + (reason.empty() ? "" : " (" + reason + ")") + "\n";
+}
+
+/// "task Jacobian: rank 3 of 6, σ_min/σ_1 = 1.2e-16: exactly singular". The rank counts the
+/// singular values above kSingular·σ_1.
+inline std::string singularity_summary(const Eigen::VectorXd& sigma, Task task) {
+  const int m = task_dim(task);
+  if (sigma.size() == 0 || !(sigma[0] > 0)) return "  task Jacobian: zero\n";
+  int rank = 0;
+  for (int i = 0; i < sigma.size(); ++i) rank += sigma[i] > kSingular * sigma[0];
+  const double ratio = sigma[sigma.size() - 1] / sigma[0];
+  std::string s =
+      detail::format("  task Jacobian: rank %d of %d, \u03c3_min/\u03c3_1 = %.3g", rank, m, ratio);
+  if (sigma.size() < m)
+    s += ": fewer joints than task dimensions";
+  else if (ratio < kExactlySingular)
+    s += ": exactly singular";
+  else if (ratio < kSingular)
+    s += ": singular";
+  else
+    s += ": not singular";
+  return s + "\n";
+}
+
+/// Whether q is inside the table's joint limits, when it has any or they are applied.
+inline std::string limits_summary(const DhTable& table, const Eigen::VectorXd& q, bool applied) {
+  if (!applied && !table.has_limits()) return "";
+  const JointLimits limits(Model<>(table), true);
+  std::vector<int> outside;
+  for (int i = 0; i < q.size(); ++i)
+    if (!limits.inside(i, q[i])) outside.push_back(i);
+  std::string s = "  joint limits: ";
+  if (!limits.any())
+    s += "none limits a joint";
+  else if (outside.empty())
+    s += "inside";
+  else
+    s += "OUTSIDE at joint" + std::string(outside.size() > 1 ? "s " : " ") +
+         detail::joint_list(outside);
+  s += applied ? " (applied)" : " (not applied; --limits applies them)";
+  return s + "\n";
+}
+
+/// The size against its optimum, one line per joint with a bar of its coverage, and the joints
+/// below kFullCoverage of their range.
+inline std::string size_summary(const SizeResult& size, const DhTable& table) {
+  if (size.interrupted) return "  size: not measured (interrupted)\n";
+  const JointLimits limits(Model<>(table), size.limits);
+  const double optimum = size.optimal_size;
+  std::string s = detail::format("  size: %.2f of %.2f rad (%.1f %%)%s%s\n", size.size, optimum,
+                                 optimum > 0 ? 100 * size.size / optimum : 0.0,
+                                 size.limits ? " within the joint limits" : "",
+                                 size.complete ? "" : ", a lower bound (a budget cut it short)");
+  const int n = static_cast<int>(size.ranges.size());
+  const int width = n >= 10 ? 2 : 1;
+  std::vector<int> limiting;
+  constexpr int kBar = 20;
+  for (int i = 0; i < n; ++i) {
+    const double range = size.ranges[i], full = limits.width(i);
+    const double share = full > 0 ? std::clamp(range / full, 0.0, 1.0) : 0.0;
+    const int filled = static_cast<int>(std::lround(share * kBar));
+    if (share < kFullCoverage) limiting.push_back(i);
+    s += detail::format("    joint %-*d  [%s%s]  %5.1f of %5.1f deg  %5.1f %%\n", width, i + 1,
+                        std::string(filled, '#').c_str(), std::string(kBar - filled, '-').c_str(),
+                        rad_to_deg(range), rad_to_deg(full), 100 * share);
+  }
+  if (n == 0) return s;
+  if (limiting.empty())
+    s += detail::format(
+        "  every joint covers at least %.0f %% of its range: fault tolerant at "
+        "this location\n",
+        100 * kFullCoverage);
+  else
+    s += "  fault tolerance limited by joint" + std::string(limiting.size() > 1 ? "s " : " ") +
+         detail::joint_list(limiting) +
+         detail::format(" (below %.0f %% of the range)\n", 100 * kFullCoverage);
+  return s;
+}
+
+/// ftk_analyze's summary of one measured robot. `limits`: --limits was given.
+inline std::string analyze_summary(const char* tool, const Robot& robot, const AnalyzeResult& r,
+                                   ConfigurationSource source, int find_max_starts, bool limits) {
+  std::string s = std::string(tool) + ": " + robot_summary(robot, r.task, r.dof);
+  s += configuration_summary(r.q, "configuration", configuration_reason(source, find_max_starts));
+  s += singularity_summary(r.sigma, r.task);
+  s += limits_summary(robot.table, r.q, limits);
+  if (r.size) s += size_summary(*r.size, robot.table);
+  return s;
+}
+
+/// ftk_design's summary: the restarts and their designs' statuses, then the best design (the
+/// largest measured size) as ftk_analyze would summarize it at its singular configuration.
+inline std::string design_summary(const char* tool, const Robot& robot, Task task,
+                                  const std::vector<design::BatchDesign>& designs,
+                                  const Progress& progress, bool limits) {
+  std::string s = std::string(tool) + ": " + robot_summary(robot, task, robot.table.dof());
+  const long done = progress.done.load(), total = progress.total.load();
+  s += detail::format("  restarts: %ld of %ld run, %ld evaluations, %zu distinct design%s\n", done,
+                      total, progress.evaluations.load(), designs.size(),
+                      designs.size() == 1 ? "" : "s");
+  std::map<std::string, int> statuses;
+  for (const design::BatchDesign& d : designs) ++statuses[design::to_string(d.result.status)];
+  for (const auto& [status, count] : statuses)
+    s += detail::format("    %-15s %d design%s\n", (status + ":").c_str(), count,
+                        count == 1 ? "" : "s");
+  const design::BatchDesign* best = nullptr;
+  for (const design::BatchDesign& d : designs)
+    if (d.result.measured && (best == nullptr || d.result.size > best->result.size)) best = &d;
+  if (best == nullptr) return s + "  no design was measured\n";
+  const design::DesignResult& r = best->result;
+  const std::size_t k = static_cast<std::size_t>(best - designs.data());
+  s += detail::format("  best design: design %zu (seed %llu, %s)\n", k + 1,
+                      static_cast<unsigned long long>(best->seed), design::to_string(r.status));
+  AnalyzeOptions kinematics;
+  kinematics.task = task;
+  kinematics.measure = false;
+  const Eigen::VectorXd q = r.table.configuration();
+  const AnalyzeResult at = analyze(r.table, q, kinematics);
+  s += configuration_summary(q, "its singular configuration", "");
+  s += singularity_summary(at.sigma, task);
+  s += limits_summary(r.table, q, limits);
+  s += size_summary(r.report, r.table);
+  return s;
+}
+
+}  // namespace ftk::app
