@@ -38,19 +38,31 @@ Eigen::Quaterniond canonical_quaternion(const Eigen::Matrix3d& R) {
   return q;
 }
 
-/// Samples of a traced manifold as CSV: manifold,branch,s,theta_1..theta_n [deg],cond (empty
-/// where the Jacobian is singular and the condition number infinite).
-std::string format_trace(const ftk::TraceResult& m, int n) {
+/// The configurations the measure visited as CSV: manifold,branch,s,theta_1..theta_n [deg],
+/// cond,source,joint. `traced` rows are the tracer's samples (r = 1); `locked` rows the
+/// locked-joint sweep's solutions at its grid angles (joint: the one held), `eq7` rows eq. 7's
+/// starts and accepted steps (joint: the one walked, empty for a start), with manifold, branch
+/// and s empty. cond is empty where the Jacobian is singular and the condition number infinite.
+std::string format_trace(const ftk::SizeResult& r, int n) {
   std::string s = "manifold,branch,s";
   for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1);
-  s += ",cond\n";
-  for (const ftk::TraceSample& t : m.samples) {
+  s += ",cond,source,joint\n";
+  const auto angles = [n](const Eigen::VectorXd& theta) {
+    std::string a;
+    for (int i = 0; i < n; ++i) a += "," + ftk::io::format_angle_deg(ftk::wrap_angle(theta[i]));
+    return a;
+  };
+  for (const ftk::TraceSample& t : r.traced.samples)
     s += std::to_string(t.manifold + 1) + "," + std::to_string(t.branch + 1) + "," +
-         ftk::app::number_cell(t.s);
-    for (int i = 0; i < n; ++i) s += "," + ftk::io::format_angle_deg(ftk::wrap_angle(t.theta[i]));
-    s += "," + ftk::app::number_cell(t.cond);
-    s += "\n";
-  }
+         ftk::app::number_cell(t.s) + angles(t.theta) + "," + ftk::app::number_cell(t.cond) +
+         ",traced,\n";
+  const auto visits = [&](const ftk::Visits& v, const char* source) {
+    for (const ftk::Visit& x : v.samples)
+      s += ",," + angles(x.theta) + "," + ftk::app::number_cell(x.cond) + "," + source + "," +
+           (x.joint >= 0 ? std::to_string(x.joint + 1) : std::string()) + "\n";
+  };
+  visits(r.visited_locked, "locked");
+  visits(r.visited_eq7, "eq7");
   return s;
 }
 
@@ -91,11 +103,13 @@ struct Cli {
     ftk::app::add_checked(app, "--locked-step", locked_step_deg,
                           "Resolution of the locked-joint sweep [deg]", CLI::Range(0.01, 45.0));
     ftk::app::add_checked(app, "--cond-threshold", cond_threshold,
-                          "Condition number below which arc length counts in frac_cond_below",
+                          "Condition number below which frac_cond_below counts (redundancy 1: arc "
+                          "length, >= 2: visited configurations)",
                           CLI::PositiveNumber);
     measure_only.push_back(
         app.add_option("--trace", trace_path,
-                       "Write every traced sample as CSV (manifold,branch,s,theta_1..n [deg],cond)")
+                       "Write the configurations the measure visited as CSV (manifold,branch,s,"
+                       "theta_1..n [deg],cond,source,joint; source traced, locked or eq7)")
             ->type_name("FILE"));
     measure_only.push_back(app.add_flag(
         "--find-max", find_max,
@@ -177,7 +191,7 @@ void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   add(row, "manifolds", std::to_string(s.manifolds));
   add(row, "singular_points", std::to_string(s.singular_points));
   add(row, "min_cond", figure(s.min_cond));  // empty too when no traced point was regular
-  add(row, "frac_cond_below", figure(s.frac_cond_below));
+  add(row, "frac_cond_below", s.interrupted ? std::nullopt : s.frac_cond_below);
   for (int i = 0; i < r.dof; ++i) add(row, "range_" + std::to_string(i + 1), figure(s.ranges[i]));
   if (s.size_locked) add(row, "size_locked", figure(*s.size_locked));
   if (s.size_eq7) add(row, "size_eq7", figure(*s.size_eq7));
@@ -230,7 +244,7 @@ int run(const Cli& cli, const char* argv0) {
   add_kinematics(row, result);
   if (result.size) add_measure(row, result);
   if (result.size && !cli.trace_path.empty())
-    ftk::app::write_output(cli.trace_path, format_trace(result.size->traced, result.dof));
+    ftk::app::write_output(cli.trace_path, format_trace(*result.size, result.dof));
   ftk::app::write_output("", ftk::app::format_csv({row}));
   return ftk::app::finished_exit_code();
 }

@@ -27,7 +27,8 @@ struct AnalyzeOptions {
   std::optional<Task> task;  ///< default: the table's '# task:' line, else pose
   bool measure = true;       ///< false: the kinematics only (tool pose and σ)
   /// The measure (tracer, locked-joint sweep, eq. 7, limits); set
-  /// size.manifolds.trace.record_samples to keep the traced samples in size->traced.
+  /// size.manifolds.trace.record_samples to keep the traced samples in size->traced and the
+  /// sweep's and eq. 7's configurations in size->visited_locked and size->visited_eq7.
   SizeOptions size;
   SingularityOptions singular;  ///< driving to a singularity (find_singularity, find_max)
   /// > 0: instead of q, measure the largest of the locations reached by driving this many

@@ -33,6 +33,7 @@
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/arc_set.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/visits.hpp"
 #include "ftk/random.hpp"
 #include "ftk/stop_flag.hpp"
 
@@ -56,6 +57,7 @@ struct Eq7Options {
   std::uint64_t seed = 1;
   bool limits = false;      ///< runs stop at the model's joint limits (a start outside is skipped)
   StopFlag stop = nullptr;  ///< set to end the estimate at the next step (`interrupted`)
+  VisitOptions visits;      ///< the walks' conditioning (and configurations, if asked)
 };
 
 enum class RangeEstimateStatus {
@@ -81,6 +83,7 @@ struct Eq7Result {
   long steps = 0;            ///< predictor steps tried, over all runs
   int starts = 0;            ///< starts that reached the manifold and were run
   bool interrupted = false;  ///< Eq7Options::stop cut the estimate short (a smaller bound)
+  Visits visits;             ///< every start run and every accepted step of the walks
 };
 
 namespace detail {
@@ -158,6 +161,9 @@ class RangeEstimator {
   void run_start(const JointVector& start) {
     if (!limits_.inside(start)) return;
     ++result_.starts;
+    compute_kinematics(model_, data_, start);
+    svd_.compute(data_);
+    visit(-1, start);
     for (int i = 0; i < n_; ++i)
       for (int sign : {+1, -1}) run(start, i, sign);
   }
@@ -169,11 +175,14 @@ class RangeEstimator {
     lo_ = start;
     hi_ = start;
     double gamma = std::clamp(opt_.gamma_initial, opt_.gamma_min, opt_.gamma_max);
+    bool unvisited = false;  // theta is an accepted step not counted yet (the start is)
     for (int step = 0; step < opt_.max_steps && result_.steps < opt_.max_total_steps; ++step) {
       if ((result_.interrupted = result_.interrupted || stop_requested(opt_.stop))) break;
       ++result_.steps;
       compute_kinematics(model_, data_, theta);
       svd_.compute(data_);
+      if (unvisited) visit(i, theta);
+      unvisited = false;
       svd_.null_projector(P_);
       const double norm = P_.col(i).norm();
       if (!(norm > opt_.null_tolerance)) break;  // local extreme of θ_i (or NaN)
@@ -185,6 +194,7 @@ class RangeEstimator {
       if (r.converged() && trial.allFinite() && advance > 0 && moved <= 2 * gamma &&
           limits_.inside(trial)) {
         theta = trial;
+        unvisited = true;
         lo_ = lo_.cwiseMin(theta);
         hi_ = hi_.cwiseMax(theta);
         if (hi_[i] - lo_[i] >= kTwoPi) break;  // joint i went all the way round
@@ -194,9 +204,19 @@ class RangeEstimator {
         if (gamma < opt_.gamma_min) break;  // stalled, or pinned at an extreme
       }
     }
+    if (unvisited) {
+      compute_kinematics(model_, data_, theta);
+      svd_.compute(data_);
+      visit(i, theta);
+    }
     // The path is continuous, so joint j covered the unwrapped interval [lo_j, hi_j].
     for (int j = 0; j < n_; ++j)
       if (opt_.all_joints || j == i) result_.sets[j].add_interval(lo_[j], hi_[j]);
+  }
+
+  /// Counts theta, whose kinematics and SVD are the current ones (joint -1: a start).
+  void visit(int joint, const JointVector& theta) {
+    result_.visits.add(joint, theta, svd_.condition_number(), opt_.visits);
   }
 
   const Model<N>& model_;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "ftk/kinematics/data.hpp"
@@ -19,6 +20,7 @@
 #include "ftk/measure/eq7.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/locked_joint.hpp"
+#include "ftk/measure/visits.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk {
@@ -52,14 +54,19 @@ struct SizeResult {
   int singular_points = 0;
   double min_cond = kInf;
   Eigen::VectorXd min_cond_theta;
-  double frac_cond_below = 0;
+  /// r = 1: the share of traced arc length where cond < TraceOptions::cond_threshold; r ≥ 2:
+  /// the share of the regular configurations the measures visited (visits.hpp) below it. Empty
+  /// when nothing regular was visited, and for r ≤ 0 (no manifold to measure).
+  std::optional<double> frac_cond_below;
   bool complete = true;      ///< false when a budget or a stop cut a measure short
   bool interrupted = false;  ///< SizeOptions::stop cut it short: every figure is a lower bound
   std::optional<double> size_locked;
   Eigen::VectorXd ranges_locked;
   std::optional<double> size_eq7;
   Eigen::VectorXd ranges_eq7;
-  TraceResult traced;  ///< r = 1: the tracer's result (samples when requested)
+  TraceResult traced;     ///< r = 1: the tracer's result (samples when requested)
+  Visits visited_locked;  ///< the locked-joint sweep's grid solutions (kept when requested)
+  Visits visited_eq7;     ///< eq. 7's starts and steps (kept when requested)
 
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
@@ -98,7 +105,7 @@ inline void take_traced(SizeResult& report) {
   report.singular_points = static_cast<int>(t.singular_points.size());
   report.min_cond = t.min_cond;
   report.min_cond_theta = t.min_cond_theta;
-  report.frac_cond_below = t.frac_cond_below();
+  if (t.arc_length > 0 || t.min_cond < kInf) report.frac_cond_below = t.frac_cond_below();
   report.complete = t.complete;
   report.interrupted = t.interrupted;
 }
@@ -144,6 +151,9 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   SizeOptions options = options_in;
   options.manifolds.trace.limits = options.locked.limits = options.eq7.limits = options.limits;
   options.manifolds.trace.stop = options.locked.stop = options.eq7.stop = options.stop;
+  options.locked.visits.cond_threshold = options.eq7.visits.cond_threshold =
+      options.manifolds.trace.cond_threshold;
+  options.locked.visits.record = options.eq7.visits.record = options.manifolds.trace.record_samples;
   constexpr int m = TaskTraits<T>::m;
   const int n = model.dof();
   SizeResult report;
@@ -172,12 +182,14 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   if (locked) {
     locked_result = locked_joint_measure<T, N>(model, x_d, {q}, options.locked);
     detail::take_locked(report, locked_result, !traced, dexterity);
+    report.visited_locked = std::move(locked_result.visits);
   }
   const bool eq7 =
       report.redundancy >= 2 && (options.method == SizeMethod::eq7 ||
                                  (options.method == SizeMethod::standard && options.with_eq7));
   if (eq7) {
-    const Eq7Result e = eq7_estimate<T, N>(model, x_d, q, options.eq7);
+    Eq7Result e = eq7_estimate<T, N>(model, x_d, q, options.eq7);
+    report.visited_eq7 = std::move(e.visits);
     report.size_eq7 = e.size;
     report.interrupted = report.interrupted || e.interrupted;
     report.complete = report.complete && !e.interrupted;
@@ -192,6 +204,12 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
     }
   }
   if (!std::isfinite(report.min_cond)) dexterity.consider(report, q);
+  if (!traced) {
+    Visits both;  // the counts of the measures that ran
+    both.add_counts(report.visited_locked);
+    both.add_counts(report.visited_eq7);
+    report.frac_cond_below = both.fraction();
+  }
   // A range of rounding-error size is a single angle: report it as 0.
   for (int i = 0; i < n; ++i)
     if (report.ranges[i] < 1e-9) report.ranges[i] = 0;

@@ -9,6 +9,7 @@
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/math.hpp"
 #include "ftk/measure/arc_set.hpp"
+#include "ftk/measure/visits.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk {
@@ -33,6 +34,7 @@ struct LockedJointOptions {
                                          ///< (σ_m/σ_1 ≤ 1e-3 with the joint locked)
   bool limits = false;      ///< only configurations inside the model's joint limits count
   StopFlag stop = nullptr;  ///< set to end the sweep at the next IK solve
+  VisitOptions visits;      ///< the grid solutions' conditioning (and the solutions, if asked)
 };
 
 enum class LockedJointStatus {
@@ -68,6 +70,7 @@ struct LockedJointResult {
   /// Per joint: configurations reaching x_d at the seeds' angles and at every refined range
   /// boundary (θ_i there is the boundary angle), wrapped to [-π, π).
   std::vector<std::vector<JointVector>> witnesses;
+  Visits visits;  ///< the solution at every grid angle reached, per locked joint
   bool complete() const { return status == LockedJointStatus::complete; }
 };
 

@@ -32,6 +32,7 @@
 #include "ftk/measure/locked/seeds.hpp"
 #include "ftk/measure/locked/sweep_grid.hpp"
 #include "ftk/measure/tracer/exact_circles.hpp"
+#include "ftk/measure/visits.hpp"
 #include "ftk/random.hpp"
 
 namespace ftk::locked {
@@ -47,7 +48,8 @@ class LockedJointSweep {
         result_(result),
         n_(model.dof()),
         ik_(model, x_d, options),
-        grid_(options.step, model.dof()) {}
+        grid_(options.step, model.dof()),
+        probe_(model) {}
 
   /// Polishes the given seeds and adds those found by unlocked multi-start IK.
   void collect_seeds(const std::vector<JointVector>& given) {
@@ -130,7 +132,7 @@ class LockedJointSweep {
   /// both directions).
   void reach_point(int j, JointVector& q, int dir) {
     if (grid_.reach(j) == Reach::reachable) return;
-    grid_.mark_reachable(j, q, ik_.joint());
+    mark_reachable(j, q);
     if (dir >= 0) stack_.push_back({j, +1});
     if (dir <= 0) stack_.push_back({j, -1});
   }
@@ -158,7 +160,7 @@ class LockedJointSweep {
         grid_.cover(e);
         set_->add_interval(grid_.phi(e), grid_.phi(e + 1));
         if (grid_.reach(j) == Reach::reachable) return;
-        grid_.mark_reachable(j, q, ik_.joint());  // the way back is the edge just crossed
+        mark_reachable(j, q);  // the way back is the edge just crossed
         k = j;
         continue;
       }
@@ -169,6 +171,13 @@ class LockedJointSweep {
         try_multistart(j);
       return;
     }
+  }
+
+  /// Grid point j is reachable with solution q, which counts as a visit (visits.hpp).
+  void mark_reachable(int j, JointVector& q) {
+    grid_.mark_reachable(j, q, ik_.joint());
+    const JointVector& solution = grid_.solution(j);
+    result_.visits.add(ik_.joint(), solution, probe_(solution), opt_.visits);
   }
 
   /// Refines the boundary between the reachable angle a (solution q_a) and the angle b that
@@ -217,6 +226,7 @@ class LockedJointSweep {
   std::vector<std::pair<double, std::size_t>> order_;
   ArcSet* set_ = nullptr;
   std::vector<JointVector>* witnesses_ = nullptr;
+  ftk::detail::ConditionProbe<T, N> probe_;
 };
 
 }  // namespace ftk::locked

@@ -1,0 +1,88 @@
+// The configurations the measures of redundancy ≥ 2 visit and how well conditioned they are
+// (docs/theory.md §3.6): the locked-joint sweep's solution at every grid angle it reaches, and
+// eq. 7's start and accepted steps. frac_cond_below is the share of those with a finite
+// condition number whose condition number is below the threshold; the tracer's (r = 1) is a
+// share of arc length instead, which a sweep over a grid of locked angles has no analogue of.
+// The configurations themselves are kept only when asked (`--trace`).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "ftk/kinematics/data.hpp"
+#include "ftk/kinematics/forward_kinematics.hpp"
+#include "ftk/kinematics/jacobian_svd.hpp"
+#include "ftk/kinematics/model.hpp"
+#include "ftk/kinematics/task.hpp"
+#include "ftk/math.hpp"
+
+namespace ftk {
+
+/// How the measures count and keep the configurations they visit.
+struct VisitOptions {
+  double cond_threshold = 10;  ///< frac_cond_below counts the visits with cond below it
+  bool record = false;         ///< keep every visited configuration (for --trace)
+};
+
+/// One configuration a measure visited (kept when VisitOptions::record is set).
+struct Visit {
+  int joint = 0;  ///< 0-based: the joint held (locked-joint sweep) or walked (eq. 7); -1: a start
+  Eigen::VectorXd theta;  ///< [rad]
+  double cond = kInf;     ///< of the task Jacobian; infinite where it is exactly singular
+};
+
+/// The visited configurations of one measure: counts always, the configurations on request.
+struct Visits {
+  long regular = 0;  ///< visits with a finite condition number
+  long below = 0;    ///< of those, the ones below VisitOptions::cond_threshold
+  std::vector<Visit> samples;
+
+  template <typename Derived>
+  void add(int joint, const Eigen::MatrixBase<Derived>& theta, double cond,
+           const VisitOptions& options) {
+    if (std::isfinite(cond)) {
+      ++regular;
+      if (cond < options.cond_threshold) ++below;
+    }
+    if (options.record) samples.push_back({joint, Eigen::VectorXd(theta), cond});
+  }
+
+  /// The counts of both (the samples stay where they are).
+  void add_counts(const Visits& other) {
+    regular += other.regular;
+    below += other.below;
+  }
+
+  /// The share of regular visits below the threshold; empty when there was none.
+  std::optional<double> fraction() const {
+    if (regular == 0) return std::nullopt;
+    return static_cast<double>(below) / static_cast<double>(regular);
+  }
+};
+
+namespace detail {
+
+/// The condition number of the task Jacobian at a configuration, with its own kinematics so that
+/// a measure's solver state is left untouched.
+template <Task T, int N>
+class ConditionProbe {
+ public:
+  explicit ConditionProbe(const Model<N>& model)
+      : model_(&model), data_(model), svd_(model.dof()) {}
+
+  double operator()(const Eigen::Matrix<double, N, 1>& q) {
+    compute_kinematics(*model_, data_, q);
+    svd_.compute(data_);
+    return svd_.condition_number();
+  }
+
+ private:
+  const Model<N>* model_;
+  Data<N> data_;
+  JacobianSvd<T, N> svd_;
+};
+
+}  // namespace detail
+}  // namespace ftk
