@@ -45,11 +45,12 @@ namespace ftk::app {
 /// Exit codes of every ftk tool (documented in --help and in README.md).
 enum ExitCode : int {
   kExitOk = 0,
-  kExitInternal = 1,     ///< a bug or an unexpected failure
-  kExitUsage = 2,        ///< bad command line: unknown option, no --dh/--urdf, bad --q or --task
-  kExitInput = 3,        ///< the input file is missing, unreadable, malformed or not a valid robot
-  kExitOutput = 4,       ///< an output could not be written
-  kExitInterrupted = 5,  ///< SIGINT or SIGTERM: the run stopped early, the results so far written
+  kExitInternal = 1,      ///< a bug or an unexpected failure
+  kExitUsage = 2,         ///< bad command line: unknown option, no --dh/--urdf, bad --q or --task
+  kExitInput = 3,         ///< the input file is missing, unreadable, malformed or not a valid robot
+  kExitOutput = 4,        ///< an output could not be written
+  kExitInterrupted = 5,   ///< SIGINT or SIGTERM: the run stopped early, the results so far written
+  kExitNotRedundant = 6,  ///< ftk_design: the task is not redundant for the robot (n <= m)
   kExitInterruptedTwice = 130,  ///< a second SIGINT or SIGTERM: exited at once, nothing written
 };
 
@@ -62,6 +63,8 @@ inline constexpr const char* kExitCodeHelp =
     "  3  input error (robot file missing, unreadable, malformed or not a valid robot)\n"
     "  4  output error (could not write the results)\n"
     "  5  interrupted (Ctrl-C, SIGTERM): the run stopped early; the results so far were written\n"
+    "  6  ftk_design: the task is not redundant for the robot (n <= m): nothing to design; the\n"
+    "     row says status not-redundant\n"
     "  130  interrupted a second time: exited at once, nothing (more) written\n";
 
 /// A command-line mistake the parser cannot see (e.g. --q with the wrong number of angles).

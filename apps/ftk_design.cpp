@@ -51,7 +51,7 @@ struct Cli {
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
   int restarts = 1, threads = 1, max_sweeps = 400, ik_starts = 16;
   long max_evaluations = 20000;
-  double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2;
+  double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2, snap = 1e-9;
   bool quiet = false;
 
   void add_options(CLI::App& app) {
@@ -92,6 +92,11 @@ struct Cli {
         app, "--ik-starts", ik_starts,
         "Random IK starts looking for more manifolds per evaluation (redundancy 1)",
         CLI::Range(0, 100000));
+    ftk::app::add_checked(app, "--snap", snap,
+                          "Grid of the written design's a, d [m] and alpha [deg], applied before "
+                          "its final measure so that the table prints short and is what was "
+                          "measured; 0 = full precision",
+                          CLI::NonNegativeNumber);
     add_backend_option(app);
     app.add_option("--out", out_path, "Write the CSV here (atomically) instead of standard output")
         ->type_name("FILE");
@@ -150,6 +155,7 @@ struct Cli {
     o.max_sweeps = max_sweeps;
     o.tolerance = tolerance;
     o.beta_initial = beta;
+    o.snap = snap;
     o.measure.method = measure;
     o.measure.manifolds.ik_starts = ik_starts;
     o.measure.manifolds.seed = common.seed;
@@ -197,14 +203,17 @@ CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cl
   for (int i = 0; i < n; ++i)
     add(row, "range_" + std::to_string(i + 1),
         r.report.ranges.size() > i ? figure(r.report.ranges[i]) : std::nullopt);
-  const auto dh = [&](int i) { return r.table.dof() > i ? r.table.rows[i] : ftk::DhRow{}; };
-  for (int i = 0; i < n; ++i)
-    add(row, "theta_" + std::to_string(i + 1), ftk::io::format_angle_deg(dh(i).theta));
+  // No table (status not-redundant): empty cells, not the zeros of a default row.
+  const bool table = r.table.dof() == n;
+  const auto angle = [&](double rad) { return table ? ftk::io::format_angle_deg(rad) : ""; };
+  const auto length = [&](double m) { return table ? std::optional(m) : std::nullopt; };
+  const auto dh = [&](int i) { return table ? r.table.rows[i] : ftk::DhRow{}; };
+  for (int i = 0; i < n; ++i) add(row, "theta_" + std::to_string(i + 1), angle(dh(i).theta));
   for (int i = 0; i < n; ++i) {
     const std::string j = std::to_string(i + 1);
-    add(row, "alpha_" + j, ftk::io::format_angle_deg(dh(i).alpha));
-    add(row, "a_" + j, dh(i).a);
-    add(row, "d_" + j, dh(i).d);
+    add(row, "alpha_" + j, angle(dh(i).alpha));
+    add(row, "a_" + j, length(dh(i).a));
+    add(row, "d_" + j, length(dh(i).d));
   }
   add(row, "limits", cli.common.limits ? "on" : "off");
   return row;
@@ -255,6 +264,12 @@ int run(const Cli& cli, const char* argv0) {
     throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
   ftk::design::RunOptions options = cli.run_options(table, &stop);
   cli.common.warn_unlimited("ftk_design", table);
+  const ftk::Task task = cli.common.task.value_or(table.task.value_or(ftk::Task::pose));
+  if (table.dof() <= ftk::task_dim(task))
+    std::cerr << "ftk_design: the task is not redundant (n = " << table.dof()
+              << " <= m = " << ftk::task_dim(task)
+              << "): its manifolds are isolated points, so there is nothing to design (status "
+                 "not-redundant, exit code 6)\n";
   const bool progress = !cli.quiet && isatty(STDERR_FILENO);
   if (progress)
     options.batch.progress = progress_line(
@@ -269,6 +284,8 @@ int run(const Cli& cli, const char* argv0) {
     rows.push_back(design_row(static_cast<int>(k), designs[k], table.dof(), cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   ftk::app::write_output(cli.out_path, ftk::app::format_csv(rows));
+  if (!designs.empty() && designs[0].result.status == ftk::design::DesignStatus::not_redundant)
+    return ftk::app::kExitNotRedundant;
   return ftk::app::finished_exit_code();
 }
 

@@ -9,6 +9,11 @@
 // (the union of the locked-joint measure and eq. 7's arcs, docs/theory.md §3.6), and that
 // figure decides: it is taken of every new best design whose estimate comes within
 // `locked_within` of the optimum, and of the final design.
+//
+// With DesignOptions::snap the final design is put on a decimal grid first and evaluated
+// afresh — driven to a singularity again from its configuration, since the grid moves it by up
+// to half a step and a singular configuration of the old arm is not one of the new — so that
+// the table written is the one measured.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,10 +47,7 @@ class BestDesign {
     if (!c.ok || (has_ && c.size <= result_.objective)) return false;
     has_ = true;
     result_.objective = result_.size = c.size;
-    result_.report = c.report;
-    result_.table = objective_->space().apply(objective_->baseline(), c.p);
-    for (int i = 0; i < c.q.size(); ++i) result_.table.rows[i].theta = c.q[i];
-    measured_ = false;
+    take(c);
     if (!objective_->objective_is_bound()) {
       optimal_ = c.size >= goal();
     } else if (c.size >= (1 - options_->locked_within) * result_.optimal_size) {
@@ -73,6 +75,7 @@ class BestDesign {
       optimal_ = false;
       status = DesignStatus::interrupted;
     } else if (has_) {
+      if (options_->snap > 0) snap();
       if (objective_->objective_is_bound() && !measured_) measure();
       if (optimal_ && !objective_->objective_is_bound()) {
         result_.confirmed = !options_->confirm_locked || cross_check();
@@ -95,6 +98,29 @@ class BestDesign {
   }
 
  private:
+  /// Evaluation c as the best design (its objective figures; not yet measured as reported).
+  void take(const Evaluation<N>& c) {
+    result_.report = c.report;
+    result_.table = objective_->space().apply(objective_->baseline(), c.p);
+    for (int i = 0; i < c.q.size(); ++i) result_.table.rows[i].theta = c.q[i];
+    p_ = c.p;
+    q_ = c.q;
+    measured_ = false;
+  }
+
+  /// The best design on the grid of DesignOptions::snap, evaluated from its configuration (see
+  /// the top of this file). A design already on the grid stays as it is; one whose evaluation
+  /// fails or is cut short by a stop stays off the grid, as it was measured.
+  void snap() {
+    const Eigen::VectorXd p = objective_->space().snapped(p_, options_->snap);
+    if (p == p_) return;
+    Evaluation<N> e;
+    if (!objective_->evaluate(p, q_, e, true)) return;
+    result_.objective = result_.size = e.size;
+    take(e);
+    if (!objective_->objective_is_bound()) optimal_ = e.size >= goal();
+  }
+
   /// r ≥ 2: the design's size as ftk_analyze reports it, which decides whether it is optimal.
   /// A stop during the measure leaves the objective's figures in place (a cut measure is a
   /// lower bound, not the design's size).
@@ -125,7 +151,9 @@ class BestDesign {
   const SizeObjective<T, N>* objective_;
   const DesignOptions* options_;
   DesignResult result_;
-  bool has_ = false;  ///< a design was measured
+  Eigen::VectorXd p_;              ///< the best design's parameters (clamped)
+  Eigen::Matrix<double, N, 1> q_;  ///< and its singular configuration
+  bool has_ = false;               ///< a design was measured
   bool optimal_ = false;
   bool measured_ = false;   ///< r ≥ 2: result_ holds the reported size of the best design
   bool cut_short_ = false;  ///< a stop cut the reported size or the cross-check short

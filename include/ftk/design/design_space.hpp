@@ -113,6 +113,37 @@ class DesignSpace {
     }
   }
 
+  /// p with its free entries on a decimal grid (io::snap_decimal): lengths a, d on multiples of
+  /// `step` metres, twists α on multiples of `step` degrees, so that a written design prints
+  /// short and reads back to the same doubles (docs/theory.md §5). A grid point beyond a bound
+  /// gives way to the next one inside; fixed entries keep their values; step ≤ 0 changes nothing.
+  Eigen::VectorXd snapped(Eigen::VectorXd p, double step) const {
+    if (!(step > 0) || !std::isfinite(step)) return p;
+    for (int i = 0; i < size(); ++i) {
+      if (!free_[i]) continue;
+      if (kind(i) == Kind::alpha) {
+        p[i] = io::snap_angle_deg(p[i], step);
+        continue;
+      }
+      const double lo = kind(i) == Kind::a ? 0.0 : -max_length_;
+      const double x = io::snap_decimal(p[i], step);
+      if (x >= lo && x <= max_length_) {
+        p[i] = x;
+        continue;
+      }
+      const double k = x > max_length_ ? std::floor(max_length_ / step) : std::ceil(lo / step);
+      for (double inward : {0.0, 1.0}) {
+        const double y = io::decimal_multiple(
+            static_cast<long long>(x > max_length_ ? k - inward : k + inward), step);
+        if (y >= lo && y <= max_length_) {
+          p[i] = y;
+          break;
+        }
+      }
+    }
+    return p;
+  }
+
   /// Algorithm 1's step of entry i: multiplicative p_i(1 + β) where p_i ≠ 0, else additive:
   /// β times the mean non-zero length of p for a and d, β·90° for α. `beta` carries the sign.
   double stepped(const Eigen::VectorXd& p, int i, double beta) const {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ftk/design/design_space.hpp"
+#include "ftk/io/number_format.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/jacobian_svd.hpp"
@@ -55,7 +56,10 @@ class SizeObjective {
   }
 
   /// Measures design p from start configuration q_start; false if no singularity was reached.
-  bool evaluate(Eigen::VectorXd p, const JointVector& q_start, Evaluation<N>& out) const {
+  /// `exact_angles`: the singular configuration is first moved (by a rounding error) to angles
+  /// a DH CSV holds exactly (io::snap_angle), for a design that is written with it.
+  bool evaluate(Eigen::VectorXd p, const JointVector& q_start, Evaluation<N>& out,
+                bool exact_angles = false) const {
     out.ok = false;
     space_->clamp(p);
     const DhTable table = space_->apply(*baseline_, p);
@@ -66,6 +70,8 @@ class SizeObjective {
     if (!q.allFinite() || !drive_to_singularity<T, N>(model, q, singular_).converged())
       return false;
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
+    if (exact_angles)
+      for (int i = 0; i < q.size(); ++i) q[i] = io::snap_angle(q[i]);
     out.report = measure_size<T, N>(model, q, measure_);
     out.size = out.report.size;
     out.q = q;

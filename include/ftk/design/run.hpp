@@ -20,6 +20,8 @@
 #include "ftk/error.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/model.hpp"
+#include "ftk/kinematics/task.hpp"
+#include "ftk/measure/joint_limits.hpp"
 
 namespace ftk::design {
 
@@ -74,8 +76,9 @@ DesignBackend coordinate_backend() {
 
 /// Runs options.batch.restarts designs of the baseline (run_batch): restart 0 from the table's
 /// configuration, the others from seeded random ones; results ordered by restart,
-/// near-duplicates once. Throws InvalidArgument for a table the designer cannot change (a
-/// prismatic joint) or a space of another joint count.
+/// near-duplicates once. A task the arm is not redundant for (n ≤ m) has no self-motion to
+/// design: one result, status not_redundant, no table and no figures. Throws InvalidArgument for a
+/// table the designer cannot change (a prismatic joint) or a space of another joint count.
 template <int Defer = 0>  // a template so that only a program calling it instantiates the shapes
 std::vector<BatchDesign> run(const DhTable& baseline, const RunOptions& options = {}) {
   DhTable table = baseline;
@@ -86,6 +89,14 @@ std::vector<BatchDesign> run(const DhTable& baseline, const RunOptions& options 
   if (space.dof() != table.dof())
     throw InvalidArgument("design::run: the design space has " + std::to_string(space.dof()) +
                           " joints, the baseline " + std::to_string(table.dof()));
+  if (table.dof() - task_dim(*table.task) <= 0) {
+    BatchDesign none;
+    none.seed = options.design.seed;
+    none.result.status = DesignStatus::not_redundant;
+    none.result.optimal_size =
+        JointLimits(Model<>(table), options.design.measure.limits).optimum(table.dof());
+    return {none};
+  }
   const DesignBackend backend = options.backend ? options.backend : coordinate_backend<Defer>();
   struct Restart {
     const DesignBackend* backend;

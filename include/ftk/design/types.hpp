@@ -11,7 +11,14 @@
 
 namespace ftk::design {
 
-enum class DesignStatus { optimal, budget, no_improvement, interrupted, failed };
+enum class DesignStatus {
+  optimal,
+  budget,
+  no_improvement,
+  interrupted,
+  failed,
+  not_redundant,  ///< n ≤ m: the manifolds are isolated points, there is nothing to design
+};
 
 inline const char* to_string(DesignStatus s) {
   static constexpr ftk::detail::EnumName<DesignStatus> kNames[] = {
@@ -19,7 +26,8 @@ inline const char* to_string(DesignStatus s) {
       {DesignStatus::budget, "budget"},
       {DesignStatus::no_improvement, "no-improvement"},
       {DesignStatus::interrupted, "interrupted"},
-      {DesignStatus::failed, "failed"}};
+      {DesignStatus::failed, "failed"},
+      {DesignStatus::not_redundant, "not-redundant"}};
   return ftk::detail::name_of(kNames, s);
 }
 
@@ -47,7 +55,11 @@ struct DesignOptions {
   int restart_starts = 4;        ///< random start configurations tried after a failed sweep
   std::uint64_t seed = 1;
   bool confirm_locked = true;  ///< r = 1: cross-check an optimal design by the locked measure
-  StopFlag stop = nullptr;     ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
+  /// > 0: the final design's free a, d [m] and α [deg] are put on multiples of this (decimal)
+  /// step before its final measure (best_design.hpp), so that it prints short and what is
+  /// written is what was measured; 0: full precision. The search itself is never snapped.
+  double snap = 0;
+  StopFlag stop = nullptr;  ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
 };
 
 struct DesignResult {
