@@ -227,7 +227,22 @@ ftk_cli_test(analyze.seed_matters ARGS --dh "${_baselines}/4dof.csv" --find-max 
 # --trace: every sample, in the documented columns, with finite numbers.
 ftk_cli_test(analyze.trace_4dof ARGS --dh "${_baselines}/4dof.csv" --trace trace.csv
   VALUES "size~14.62:14.72" FILE trace.csv
-  FILE_MATCHES "^manifold,branch,s,theta_1,theta_2,theta_3,theta_4,cond\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+\n")
+  FILE_MATCHES "^manifold,branch,s,theta_1,theta_2,theta_3,theta_4,cond,source,joint\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+,traced,\n")
+# Redundancy 2 (docs/theory.md §3.6, eq. 3.5): frac_cond_below is the share of the regular
+# configurations the locked-joint sweep and eq. 7 visited whose condition number is below
+# --cond-threshold, a number in [0, 1] (it was a 0 that meant "not computed"). κ = σ_1/σ_m ≥ 1,
+# so below a threshold of 1 there is none (0), and below 1e300 every regular one (1).
+ftk_cli_test(analyze.frac_cond_below_8dof ARGS --dh "${_baselines}/8dof.csv"
+  VALUES "frac_cond_below~0:1")
+ftk_cli_test(analyze.frac_cond_below_bounds ARGS --dh "${_baselines}/8dof.csv" --cond-threshold 1
+  VALUES "frac_cond_below=0")
+# --trace at redundancy 2 writes the configurations the two measures visited: the sweep's grid
+# solutions (source locked, joint the one held; a joint on an exact circle has none) and eq. 7's
+# starts and steps (source eq7, joint empty for a start), manifold, branch and s empty; a
+# threshold above every condition number counts them all.
+ftk_cli_test(analyze.trace_8dof ARGS --dh "${_baselines}/8dof.csv" --trace trace.csv
+  --cond-threshold 1e300 VALUES "frac_cond_below=1" FILE trace.csv
+  FILE_MATCHES "^manifold,branch,s,theta_1,theta_2,theta_3,theta_4,theta_5,theta_6,theta_7,theta_8,cond,source,joint\n,,(,[-0-9.e]+)+,[0-9.e+]*,locked,[0-9]+\n.*\n,,(,[-0-9.e]+)+,[0-9.e+]*,eq7,\n.*,eq7,[0-9]+\n$")
 # Not redundant (6 rows, 4 joints): kinematic columns, a size of 0, said once on stderr.
 ftk_cli_test(analyze.not_redundant ARGS --dh "${_baselines}/4dof.csv" --task pose
   VALUES size=0 range_1=0 STDERR "not redundant")
@@ -383,6 +398,21 @@ ftk_cli_test(analyze.design_measure_union FIXTURE design_measure_union
   WORKDIR "${_cli_work}/design.measure_union" ARGS --dh out/design_1.csv
   SAME_VALUES "size=designs.csv:size" "size_locked=designs.csv:size_locked"
     "size_eq7=designs.csv:size_eq7")
+# A task the arm is not redundant for (4 joints, 6-D pose) has nothing to design: said on
+# stderr, status not-redundant with empty figures and DH cells, exit code 6.
+ftk_cli_test(design.not_redundant EXE "${_design}" RC 6 ARGS --dh "${_baselines}/4dof.csv"
+  --task pose --quiet VALUES status=not-redundant "size=" "fraction=" "range_1=" "a_1=" "alpha_1="
+  "theta_1=" STDERR "ftk_design: the task is not redundant \\(n = 4 <= m = 6\\)")
+# The written design's a, d [m] and alpha [deg] lie on the default --snap grid of 1e-9: each DH
+# cell of design_1.csv has at most 9 decimals (108.9, not 108.89999999999999), and the file
+# re-measures to exactly the design's size (the tracer with the designer's 16 IK starts).
+set(_snapped "-?[0-9]+(\\.[0-9]?[0-9]?[0-9]?[0-9]?[0-9]?[0-9]?[0-9]?[0-9]?[0-9]?)?(e-[0-9]+)?")
+ftk_cli_test(design.snap EXE "${_design}" SETUP design_snap
+  ARGS --dh "${_baselines}/4dof.csv" --seed 1 --quiet --out designs.csv --out-dir out
+  FILE out/design_1.csv
+  FILE_MATCHES "alpha_deg,a_m,d_m,theta_deg\n(${_snapped},${_snapped},${_snapped},[-0-9.e]+\n)+$")
+ftk_cli_test(analyze.design_snap FIXTURE design_snap WORKDIR "${_cli_work}/design.snap"
+  ARGS --dh out/design_1.csv --ik-starts 16 SAME_VALUES "size=designs.csv:size")
 # A figure that was not computed is empty: redundancy 1 has no eq. 7 figure.
 ftk_cli_test(design.empty_cells EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
   --max-evaluations 3 VALUES status=budget "size_eq7=" "size_locked=")
