@@ -56,7 +56,9 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"manifolds", "-", "self-motion manifolds found through the location"},
     {"singular_points", "-", "singular points met on them"},
     {"min_cond", "-", "smallest condition number met on them (empty: no regular point)"},
-    {"frac_cond_below", "-", "share of the traced arc length with cond < --cond-threshold"},
+    {"frac_cond_below", "-",
+     "share with cond < --cond-threshold: of the traced arc length (redundancy 1), of the "
+     "configurations the locked sweep and eq. 7 visit (>= 2); empty: none regular"},
     {"range_i_rad", "rad", "joint i's range: the part of its circle the manifolds cover"},
     {"size_locked_rad", "rad", "the locked-joint measure (--verify-locked, redundancy >= 2)"},
     {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
@@ -65,10 +67,12 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
 
 /// The columns of --trace.
 const std::vector<ftk::app::ColumnDoc> kTraceColumns = {
-    {"manifold, branch", "-", "which manifold (1..manifolds) and which branch of it"},
-    {"s_rad", "rad", "arc length along the branch in joint space"},
+    {"manifold, branch", "-", "which manifold (1..manifolds) and which branch (traced rows)"},
+    {"s_rad", "rad", "arc length along the branch in joint space (traced rows)"},
     {"theta_i_deg", "deg", "the sample's configuration"},
     {"cond", "-", "its condition number (empty where the Jacobian is singular)"},
+    {"source", "-", "traced (the tracer's samples), locked (the locked sweep's solutions) or eq7"},
+    {"joint", "-", "locked: the joint held; eq7: the joint walked (empty at a start)"},
 };
 
 /// The --help footer: the columns of the result and of --trace.
@@ -79,19 +83,31 @@ std::string columns_footer() {
          ftk::app::columns_help("Columns of --trace FILE (CSV):", kTraceColumns);
 }
 
-/// Samples of a traced manifold as CSV: manifold,branch,s_rad,theta_1_deg..theta_n_deg,cond
-/// (empty where the Jacobian is singular and the condition number infinite).
-std::string format_trace(const ftk::TraceResult& m, int n) {
+/// The configurations the measure visited as CSV: manifold,branch,s_rad,theta_1_deg..theta_n_deg,
+/// cond,source,joint. `traced` rows are the tracer's samples (r = 1); `locked` rows the
+/// locked-joint sweep's solutions at its grid angles (joint: the one held), `eq7` rows eq. 7's
+/// starts and accepted steps (joint: the one walked, empty for a start), with manifold, branch
+/// and s empty. cond is empty where the Jacobian is singular and the condition number infinite.
+std::string format_trace(const ftk::SizeResult& r, int n) {
   std::string s = "manifold,branch,s_rad";
   for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1) + "_deg";
-  s += ",cond\n";
-  for (const ftk::TraceSample& t : m.samples) {
+  s += ",cond,source,joint\n";
+  const auto angles = [n](const Eigen::VectorXd& theta) {
+    std::string a;
+    for (int i = 0; i < n; ++i) a += "," + ftk::io::format_angle_deg(ftk::wrap_angle(theta[i]));
+    return a;
+  };
+  for (const ftk::TraceSample& t : r.traced.samples)
     s += std::to_string(t.manifold + 1) + "," + std::to_string(t.branch + 1) + "," +
-         ftk::app::number_cell(t.s);
-    for (int i = 0; i < n; ++i) s += "," + ftk::io::format_angle_deg(ftk::wrap_angle(t.theta[i]));
-    s += "," + ftk::app::number_cell(t.cond);
-    s += "\n";
-  }
+         ftk::app::number_cell(t.s) + angles(t.theta) + "," + ftk::app::number_cell(t.cond) +
+         ",traced,\n";
+  const auto visits = [&](const ftk::Visits& v, const char* source) {
+    for (const ftk::Visit& x : v.samples)
+      s += ",," + angles(x.theta) + "," + ftk::app::number_cell(x.cond) + "," + source + "," +
+           (x.joint >= 0 ? std::to_string(x.joint + 1) : std::string()) + "\n";
+  };
+  visits(r.visited_locked, "locked");
+  visits(r.visited_eq7, "eq7");
   return s;
 }
 
@@ -134,7 +150,8 @@ struct Cli {
     ftk::app::add_checked(app, "--locked-step", locked_step_deg,
                           "Resolution of the locked-joint sweep [deg]", CLI::Range(0.01, 45.0));
     ftk::app::add_checked(app, "--cond-threshold", cond_threshold,
-                          "Condition number below which arc length counts in frac_cond_below",
+                          "Condition number below which frac_cond_below counts (redundancy 1: arc "
+                          "length, >= 2: visited configurations)",
                           CLI::PositiveNumber);
     measure_only.push_back(
         app.add_option("--trace", trace_path, "Write every traced sample as CSV (columns below)")
@@ -237,7 +254,7 @@ void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   add(row, "manifolds", std::to_string(s.manifolds));
   add(row, "singular_points", std::to_string(s.singular_points));
   add(row, "min_cond", figure(s.min_cond));  // empty too when no traced point was regular
-  add(row, "frac_cond_below", figure(s.frac_cond_below));
+  add(row, "frac_cond_below", s.interrupted ? std::nullopt : s.frac_cond_below);
   for (int i = 0; i < r.dof; ++i)
     add(row, "range_" + std::to_string(i + 1) + "_rad", figure(s.ranges[i]));
   if (s.size_locked) add(row, "size_locked_rad", figure(*s.size_locked));
@@ -301,7 +318,7 @@ int run(const Cli& cli, const char* argv0) {
   add_kinematics(row, result);
   if (result.size) add_measure(row, result);
   if (result.size && !cli.trace_path.empty())
-    ftk::app::write_output(cli.trace_path, format_trace(result.size->traced, result.dof));
+    ftk::app::write_output(cli.trace_path, format_trace(*result.size, result.dof));
   ftk::app::write_output("", ftk::app::format_rows(cli.format, {row}, true));
   if (!cli.quiet)
     std::cerr << ftk::app::analyze_summary("ftk_analyze", robot, result, cli.source(robot, result),

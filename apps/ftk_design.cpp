@@ -35,7 +35,7 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"design", "-", "1..restarts"},
     {"seed", "-", "the seed of this restart (from --seed and the restart)"},
     {"backend", "-", "coordinate or nlopt:ALG"},
-    {"status", "-", "optimal, budget, no-improvement, interrupted or failed"},
+    {"status", "-", "optimal, budget, no-improvement, interrupted, failed or not-redundant"},
     {"size_rad", "rad", "the design's size, as ftk_analyze measures the written design"},
     {"optimal_size_rad", "rad", "its optimum: n*2*pi, or the sum of the limit widths (--limits)"},
     {"fraction", "-", "size_rad / optimal_size_rad"},
@@ -79,7 +79,7 @@ struct Cli {
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
   int restarts = 1, threads = 1, max_sweeps = 400, ik_starts = 16;
   long max_evaluations = 20000;
-  double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2;
+  double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2, snap = 1e-9;
   bool quiet = false;
   ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
 
@@ -121,6 +121,11 @@ struct Cli {
         app, "--ik-starts", ik_starts,
         "Random IK starts looking for more manifolds per evaluation (redundancy 1)",
         CLI::Range(0, 100000));
+    ftk::app::add_checked(app, "--snap", snap,
+                          "Grid of the written design's a, d [m] and alpha [deg], applied before "
+                          "its final measure so that the table prints short and is what was "
+                          "measured; 0 = full precision",
+                          CLI::NonNegativeNumber);
     add_backend_option(app);
     app.add_option("--out", out_path,
                    "Write the result here (atomically) instead of standard output")
@@ -188,6 +193,7 @@ struct Cli {
     o.max_sweeps = max_sweeps;
     o.tolerance = tolerance;
     o.beta_initial = beta;
+    o.snap = snap;
     o.measure.method = measure;
     o.measure.manifolds.ik_starts = ik_starts;
     o.measure.manifolds.seed = common.seed;
@@ -224,14 +230,18 @@ CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cl
   for (int i = 0; i < n; ++i)
     add(row, "range_" + std::to_string(i + 1) + "_rad",
         r.report.ranges.size() > i ? figure(r.report.ranges[i]) : std::nullopt);
-  const auto dh = [&](int i) { return r.table.dof() > i ? r.table.rows[i] : ftk::DhRow{}; };
+  // No table (status not-redundant): empty cells, not the zeros of a default row.
+  const bool table = r.table.dof() == n;
+  const auto angle = [&](double rad) { return table ? ftk::io::format_angle_deg(rad) : ""; };
+  const auto length = [&](double m) { return table ? std::optional(m) : std::nullopt; };
+  const auto dh = [&](int i) { return table ? r.table.rows[i] : ftk::DhRow{}; };
   for (int i = 0; i < n; ++i)
-    add(row, "theta_" + std::to_string(i + 1) + "_deg", ftk::io::format_angle_deg(dh(i).theta));
+    add(row, "theta_" + std::to_string(i + 1) + "_deg", angle(dh(i).theta));
   for (int i = 0; i < n; ++i) {
     const std::string j = std::to_string(i + 1);
-    add(row, "alpha_" + j + "_deg", ftk::io::format_angle_deg(dh(i).alpha));
-    add(row, "a_" + j + "_m", dh(i).a);
-    add(row, "d_" + j + "_m", dh(i).d);
+    add(row, "alpha_" + j + "_deg", angle(dh(i).alpha));
+    add(row, "a_" + j + "_m", length(dh(i).a));
+    add(row, "d_" + j + "_m", length(dh(i).d));
   }
   add(row, "limits", cli.common.limits ? "on" : "off");
   return row;
@@ -282,6 +292,12 @@ int run(const Cli& cli, const char* argv0) {
     throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
   ftk::design::RunOptions options = cli.run_options(table, &stop);
   cli.common.warn_unlimited("ftk_design", table);
+  const ftk::Task task = ftk::detail::resolve_task(table, cli.common.task);
+  if (table.dof() <= ftk::task_dim(task))
+    std::cerr << "ftk_design: the task is not redundant (n = " << table.dof()
+              << " <= m = " << ftk::task_dim(task)
+              << "): its manifolds are isolated points, so there is nothing to design (status "
+                 "not-redundant, exit code 6)\n";
   ftk::Progress progress;
   options.design.progress = &progress;
   std::vector<ftk::design::BatchDesign> designs;
@@ -302,6 +318,8 @@ int run(const Cli& cli, const char* argv0) {
     std::cerr << ftk::app::design_summary("ftk_design", robot,
                                           ftk::detail::resolve_task(table, cli.common.task),
                                           designs, progress, cli.common.limits);
+  if (!designs.empty() && designs[0].result.status == ftk::design::DesignStatus::not_redundant)
+    return ftk::app::kExitNotRedundant;
   return ftk::app::finished_exit_code();
 }
 
