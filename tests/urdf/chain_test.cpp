@@ -310,4 +310,80 @@ TEST(UrdfChainErrors, Cycles) {
                      {"form a cycle", "'j2'", "'j3'"});
 }
 
+// ---- default tips that would be a gripper's finger or jaw ---------------------------------------
+
+TEST(UrdfChainGripper, PandaLikeDefaultsToTheHand) {
+  // panda_like.urdf: 7 revolute joints, fixed link8 and hand, two prismatic fingers (one a
+  // mimic). The fingers end their branches, so the hand is the one end; the limits are the
+  // file's <limit> values.
+  const Chain c = read_chain(FTK_TEST_DATA_DIR "/urdf/panda_like.urdf");
+  EXPECT_EQ(c.base_link, "panda_link0");
+  EXPECT_EQ(c.tip_link, "panda_hand");
+  ASSERT_EQ(c.dof(), 7);
+  EXPECT_EQ(c.joints[6].name, "panda_joint7");
+  EXPECT_DOUBLE_EQ(c.joints[3].lower, -3.0718);
+  EXPECT_DOUBLE_EQ(c.joints[3].upper, -0.0698);
+  EXPECT_DOUBLE_EQ(c.joints[5].lower, -0.0175);
+  EXPECT_DOUBLE_EQ(c.joints[5].upper, 3.7525);
+}
+
+TEST(UrdfChainGripper, JawJointIsNeverTheDefaultTip) {
+  // z1_like.urdf: 6 arm joints, a fixed gripperStator, then the revolute jointGripper to the
+  // jaw gripperMover, the tree's only end.
+  const std::string file = FTK_TEST_DATA_DIR "/urdf/z1_like.urdf";
+  expect_invalid_argument(
+      [&] { read_chain(file); },
+      {"z1_like.urdf: error: the default tip 'gripperMover' is a gripper's: joint 'jointGripper' "
+       "is named like a finger, jaw, gripper or claw",
+       "candidate ends: 'gripperStator' (6 joints, where the arm ends before the gripper), "
+       "'gripperMover' (7 joints, through the gripper joint 'jointGripper'); name the tip link"});
+  // Named, either one is taken as asked.
+  EXPECT_EQ(read_chain(file, "", "gripperStator").dof(), 6);
+  EXPECT_EQ(read_chain(file, "", "link06").dof(), 6);
+  EXPECT_EQ(read_chain(file, "", "gripperMover").dof(), 7);
+}
+
+TEST(UrdfChainGripper, JointNamedByItsChildLinkOrDrivingAMimic) {
+  // The gripper joint's child is a jaw.
+  const std::string jaw =
+      robot({link("a"), link("b"), link("left_jaw"), joint("j1", "continuous", "a", "b"),
+             joint("j2", "revolute", "b", "left_jaw")});
+  expect_invalid_argument([&] { parse_chain(jaw, "jaw.urdf"); },
+                          {"joint 'j2' leads to link 'left_jaw', named like a finger",
+                           "'b' (1 joints, where the arm ends before the gripper)",
+                           "'left_jaw' (2 joints, through the gripper joint 'j2')"});
+  // No gripper word anywhere: the knuckle drives a mimic joint, as a linkage gripper's does.
+  const std::string linkage = robot(
+      {link("a"), link("b"), link("c"), link("k1"), link("k2"), joint("j1", "continuous", "a", "b"),
+       joint("j2", "continuous", "b", "c"), joint("knuckle", "revolute", "c", "k1"),
+       joint("knuckle_m", "revolute", "c", "k2", "<mimic joint=\"knuckle\"/>")});
+  expect_invalid_argument([&] { parse_chain(linkage, "k.urdf"); },
+                          {"the default tip 'k1' is a gripper's: joint 'knuckle' drives the "
+                           "mimic joint 'knuckle_m'",
+                           "'c' (2 joints, where the arm ends before the gripper)"});
+  EXPECT_EQ(parse_chain(linkage, "k.urdf", "", "c").dof(), 2);
+}
+
+TEST(UrdfChainGripper, FramesNamedLikeAGripperAfterTheArmAreATip) {
+  // Only joints count: a fixed tool frame named gripper_tcp adds none, so it is the tip (as the
+  // iiwa's gripper_base and tcp are).
+  const std::string text =
+      robot({link("a"), link("b"), link("gripper_tcp"), joint("j1", "continuous", "a", "b"),
+             joint("mount", "fixed", "b", "gripper_tcp")});
+  const Chain c = parse_chain(text, "t.urdf");
+  EXPECT_EQ(c.tip_link, "gripper_tcp");
+  EXPECT_EQ(c.dof(), 1);
+}
+
+TEST(UrdfChainGripper, SeveralFingersListTheArmEndFirst) {
+  const std::string text =
+      robot({link("a"), link("b"), link("f1"), link("f2"), joint("j1", "continuous", "a", "b"),
+             joint("finger_1", "revolute", "b", "f1"), joint("finger_2", "revolute", "b", "f2")});
+  expect_invalid_argument(
+      [&] { parse_chain(text, "f.urdf"); },
+      {"the tip link is ambiguous: the tree below 'a' has 2 ends: 'b' (1 joints, where the arm "
+       "ends before the gripper), 'f1' (2 joints, through the gripper joint 'finger_1'), 'f2' "
+       "(2 joints, through the gripper joint 'finger_2'); name the tip link"});
+}
+
 }  // namespace ftk_test

@@ -14,7 +14,11 @@
 // Defaults: the base is the root link; the tip is the single end of the tree below the base
 // reached through revolute, continuous and fixed joints (branches beyond other joint types, such
 // as prismatic gripper fingers, end where they start; a fixed frame hanging off an inner link
-// of the same arm is not an end).
+// of the same arm is not an end). A default tip is never a gripper's finger or jaw: when the end
+// is reached through a revolute gripper joint (one named like a finger, jaw, gripper or claw,
+// or whose child link is, or one that another joint mimics, as a gripper's driven fingers do),
+// the tip must be named, and the error lists the links where the arm ends before the gripper
+// beside the ends found.
 //
 // Errors: a file that cannot be read or is not a valid URDF, or a chain ftk cannot model, is a
 // ParseError `robot.urdf:LINE:COL: error: ...`, with the position TinyXML gives the element;
@@ -32,6 +36,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -312,8 +317,65 @@ inline std::vector<ArmEnd> arm_ends(const SubTree& t, const Locator& where) {
   return ends;
 }
 
+/// True when `name` holds, ignoring case, a word that names a gripper's part.
+inline bool named_like_gripper(const std::string& name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* word : {"finger", "jaw", "gripper", "claw"})
+    if (lower.find(word) != std::string::npos) return true;
+  return false;
+}
+
+/// Where a default end passes through a gripper: the gripper joint nearest the arm (of the
+/// revolute gripper joints that end the path) and why it is one; `before` is the link where
+/// the arm ends before the gripper (that joint's parent) and `arm_joints` the joints up to it.
+struct GripperPart {
+  std::string joint, why, before;
+  int arm_joints = 0;
+  explicit operator bool() const { return !joint.empty(); }
+};
+
+/// Why arm joint j is a gripper's, or "" when it is not.
+inline std::string gripper_joint_reason(const ::urdf::Joint& j,
+                                        const std::map<std::string, std::string>& mimicked_by) {
+  if (named_like_gripper(j.name)) return "is named like a finger, jaw, gripper or claw";
+  if (named_like_gripper(j.child_link_name))
+    return "leads to link '" + printable(j.child_link_name) +
+           "', named like a finger, jaw, gripper or claw";
+  if (const auto m = mimicked_by.find(j.name); m != mimicked_by.end())
+    return "drives the mimic joint '" + printable(m->second) + "', as a gripper's fingers do";
+  return "";
+}
+
+/// The gripper part at the end of the path from `base` to `tip` (`joints` arm joints on it), or
+/// an empty one: the trailing revolute joints that are gripper joints, fixed joints between
+/// them passed over.
+inline GripperPart gripper_part(const ::urdf::ModelInterface& model, const ::urdf::Link& base,
+                                const ::urdf::Link& tip, int joints) {
+  std::map<std::string, std::string> mimicked_by;
+  for (const auto& entry : model.joints_)
+    if (entry.second->mimic) mimicked_by.emplace(entry.second->mimic->joint_name, entry.first);
+  GripperPart part;
+  int arm = joints;
+  std::size_t steps = 0;
+  for (const ::urdf::Link* l = &tip; l != &base && l->parent_joint && steps <= model.links_.size();
+       l = l->getParent().get(), ++steps) {
+    const ::urdf::Joint& j = *l->parent_joint;
+    if (!is_arm_joint(j)) continue;
+    const std::string why = gripper_joint_reason(j, mimicked_by);
+    if (why.empty()) break;
+    --arm;
+    part.joint = j.name;
+    part.why = why;
+    part.before = j.parent_link_name;
+    part.arm_joints = arm;
+  }
+  return part;
+}
+
 /// The default tip: the single end of the arm below `base` that is not an inner frame of it (a
-/// camera on link 3 ends a branch, but the arm goes on below link 3).
+/// camera on link 3 ends a branch, but the arm goes on below link 3) and not a gripper's.
 inline ::urdf::LinkConstSharedPtr default_tip(const ::urdf::ModelInterface& model,
                                               const ::urdf::Link& base, const Locator& where) {
   const SubTree t = subtree(model, base, where);
@@ -323,17 +385,41 @@ inline ::urdf::LinkConstSharedPtr default_tip(const ::urdf::ModelInterface& mode
   if (tips.empty())
     where.fail(where.find("link", base.name),
                "no revolute or continuous joint below link '" + printable(base.name) + "'");
-  if (tips.size() > 1) {
-    std::string list;
-    for (std::size_t k = 0; k < tips.size() && k < 20; ++k)
-      list += std::string(k ? ", " : "") + "'" + printable(t.nodes[tips[k].node].link->name) +
-              "' (" + std::to_string(tips[k].arm_joints) + " joints)";
-    if (tips.size() > 20) list += ", ...";
+  std::vector<GripperPart> grippers;
+  bool any_gripper = false;
+  for (const ArmEnd& e : tips) {
+    grippers.push_back(gripper_part(model, base, *t.nodes[e.node].link, e.arm_joints));
+    any_gripper = any_gripper || grippers.back();
+  }
+  if (tips.size() == 1 && !any_gripper) return model.getLink(t.nodes[tips.front().node].link->name);
+  // The candidates: the links where the arm ends before a gripper, then the ends themselves.
+  std::vector<std::string> before;
+  std::string list;
+  for (const GripperPart& g : grippers)
+    if (g && g.arm_joints > 0 &&
+        std::find(before.begin(), before.end(), g.before) == before.end()) {
+      before.push_back(g.before);
+      list += std::string(list.empty() ? "" : ", ") + "'" + printable(g.before) + "' (" +
+              std::to_string(g.arm_joints) + " joints, where the arm ends before the gripper)";
+    }
+  for (std::size_t k = 0; k < tips.size() && k < 20; ++k)
+    list += std::string(list.empty() ? "" : ", ") + "'" +
+            printable(t.nodes[tips[k].node].link->name) + "' (" +
+            std::to_string(tips[k].arm_joints) + " joints" +
+            (grippers[k] ? ", through the gripper joint '" + printable(grippers[k].joint) + "'"
+                         : std::string()) +
+            ")";
+  if (tips.size() > 20) list += ", ...";
+  if (tips.size() > 1)
     where.fail_argument("the tip link is ambiguous: the tree below '" + printable(base.name) +
                         "' has " + std::to_string(tips.size()) + " ends: " + list +
                         "; name the tip link");
-  }
-  return model.getLink(t.nodes[tips.front().node].link->name);
+  where.fail_argument("the default tip '" + printable(t.nodes[tips.front().node].link->name) +
+                      "' is a gripper's: joint '" + printable(grippers.front().joint) + "' " +
+                      grippers.front().why +
+                      ", and a gripper's finger is not an arm's tip; candidate ends: " + list +
+                      "; name the tip link");
+  return nullptr;
 }
 
 /// The sorted names of the model's links (for messages).
