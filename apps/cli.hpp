@@ -1,8 +1,10 @@
 // What the ftk command-line tools share, written once: the exit codes, the robot input
-// (`--dh FILE` or `--urdf FILE [--base LINK] [--tip LINK]`, looked up in the data folders), the
-// options both tools have (--task, --seed, --limits), enum options mapped by CLI11 transformers,
-// one CSV row as (name, value) pairs, the outputs that must not be the input, the SIGINT/SIGTERM
-// handler, and the parse + exception → message and exit code wrapper.
+// (`--dh FILE [--convention C]` or `--urdf FILE [--base LINK] [--tip LINK]`, looked up in the
+// data folders, and the one line that says which chain a URDF gave), the options both tools have
+// (--task, --seed, --limits; ftk_design's --no-limits), enum options mapped by CLI11 transformers,
+// one CSV row as (name, value) pairs, the outputs that must not be the input and must be
+// writable (both checked before the work), the SIGINT/SIGTERM handler, and the parse +
+// exception → message and exit code wrapper.
 //
 // A tool built without ftk::urdf (FTK_HAVE_URDF undefined) still offers --urdf, and rejects it
 // as a usage error that says so.
@@ -24,6 +26,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -53,16 +56,23 @@ enum ExitCode : int {
   kExitInterruptedTwice = 130,  ///< a second SIGINT or SIGTERM: exited at once, nothing written
 };
 
-inline constexpr const char* kExitCodeHelp =
-    "Exit codes:\n"
-    "  0  success\n"
-    "  1  internal error\n"
-    "  2  usage error (bad option, no --dh or --urdf, bad --q or --task, an output path that is\n"
-    "     the input file)\n"
-    "  3  input error (robot file missing, unreadable, malformed or not a valid robot)\n"
-    "  4  output error (could not write the results)\n"
-    "  5  interrupted (Ctrl-C, SIGTERM): the run stopped early; the results so far were written\n"
-    "  130  interrupted a second time: exited at once, nothing (more) written\n";
+/// The exit-code footer of a tool's --help; `usage_errors` lists the usage errors that tool can
+/// raise (ftk_design has no --q, say), as "a, b, c".
+inline std::string exit_code_help(const std::string& usage_errors) {
+  return "Exit codes:\n"
+         "  0  success\n"
+         "  1  internal error\n"
+         "  2  usage error (" +
+         usage_errors +
+         ")\n"
+         "  3  input error (robot file missing, unreadable, malformed or not a valid robot; a\n"
+         "     URDF whose default tip is ambiguous or a gripper's finger: give --tip)\n"
+         "  4  output error (an output that cannot be written: checked before the work starts,\n"
+         "     so a bad output path costs nothing)\n"
+         "  5  interrupted (Ctrl-C, SIGTERM): the run stopped early; the results so far were "
+         "written\n"
+         "  130  interrupted a second time: exited at once, nothing (more) written\n";
+}
 
 /// A command-line mistake the parser cannot see (e.g. --q with the wrong number of angles).
 class UsageError : public std::runtime_error {
@@ -146,7 +156,9 @@ inline std::vector<std::filesystem::path> data_dirs(const char* argv0) {
 /// The file a user means by `path`: the path itself if it exists; otherwise, for a relative
 /// path, the first of <data dir>/<path>, <data dir>/baselines/<path> and <data dir>/robots/<path>
 /// that exists, so that `--dh baselines/4dof.csv`, `--dh 4dof.csv` and `--urdf
-/// robots/kuka_iiwa7.urdf` find the shipped files from anywhere.
+/// robots/kuka_iiwa7.urdf` find the shipped files from anywhere. A path that starts with data/
+/// (as the source tree names the files, e.g. data/baselines/pa10.csv) is looked up without it
+/// too, since the installed folder holds what the source tree's data/ does.
 /// Throws ParseError "no such file" naming every place it looked.
 inline std::string resolve_data_file(const std::string& path, const char* argv0) {
   namespace fs = std::filesystem;
@@ -154,9 +166,15 @@ inline std::string resolve_data_file(const std::string& path, const char* argv0)
   if (fs::exists(path, ec) || path.empty()) return path;
   const fs::path p(path);
   if (p.is_absolute()) return path;  // the reader reports it
+  const fs::path normal = p.lexically_normal();
+  const bool in_data = normal.begin() != normal.end() && *normal.begin() == "data";
+  const fs::path below_data = in_data ? normal.lexically_relative("data") : fs::path();
   std::string tried;
   for (const fs::path& dir : data_dirs(argv0)) {
-    for (const fs::path& candidate : {dir / p, dir / "baselines" / p, dir / "robots" / p}) {
+    std::vector<fs::path> candidates{dir / p, dir / "baselines" / p, dir / "robots" / p};
+    if (in_data && !below_data.empty() && below_data != ".")
+      candidates.insert(candidates.begin(), dir / below_data);
+    for (const fs::path& candidate : candidates) {
       if (fs::is_regular_file(candidate, ec)) return candidate.string();
       tried += (tried.empty() ? "" : ", ") + candidate.string();
     }
@@ -205,14 +223,37 @@ struct Robot {
   DhTable table;
   std::string file;
   std::string description;
+  /// For a URDF: the robot's name and the chain's first and last links (empty for a DH table).
+  std::string robot_name, base_link, tip_link;
+  bool from_urdf() const { return !base_link.empty(); }
 };
+
+/// The chain a URDF robot was cut to, in one line: "chain 'base' -> 'tip' of robot 'r' (FILE),
+/// n joints". The first line of what a tool says about its robot; empty for a DH table.
+inline std::string chain_line(const Robot& robot) {
+  if (!robot.from_urdf()) return "";
+  return "chain '" + robot.base_link + "' -> '" + robot.tip_link + "' of robot '" +
+         robot.robot_name + "' (" + robot.file + "), " + std::to_string(robot.table.dof()) +
+         " joints";
+}
 
 /// The options every tool has: the robot (--dh/--urdf/--base/--tip), --task, --seed, --limits.
 struct CommonOptions {
   std::string dh_path, urdf_path, base_link, tip_link;
+  std::optional<Convention> convention;  ///< --convention: overrides the file's '# convention:'
   std::optional<Task> task;
   std::uint64_t seed = 1;
   bool limits = false;
+  bool no_limits = false;
+  /// ftk_design: a URDF's limits apply unless --no-limits (add_no_limits); ftk_analyze applies
+  /// limits only with --limits.
+  bool urdf_limits_by_default = false;
+
+  /// Whether the run applies the joint limits: --limits, or a URDF's by default where the tool
+  /// says so (and --no-limits was not given).
+  bool limits_on() const {
+    return limits || (urdf_limits_by_default && !urdf_path.empty() && !no_limits);
+  }
 
   /// Adds --dh, --urdf, --base and --tip to `app`; `what` names the robot in the help, e.g.
   /// "Baseline robot".
@@ -231,12 +272,21 @@ struct CommonOptions {
                            "standard DH (looked up like --dh, e.g. robots/kuka_iiwa7.urdf)")
             ->type_name("FILE");
     dh->excludes(urdf);
+    add_choice(app, "--convention", convention,
+               std::vector<std::pair<std::string, Convention>>{{"standard", Convention::standard},
+                                                               {"modified", Convention::modified}},
+               "--dh: read the table as standard or modified (Craig) DH, whatever its "
+               "'# convention:' line says (default: that line, else standard). Not with --urdf, "
+               "whose chain is always converted to standard DH")
+        ->type_name("standard|modified")
+        ->excludes(urdf);
     app.add_option("--base", base_link, "URDF: first link of the chain (default: the root)")
         ->needs(urdf)
         ->type_name("LINK");
     app.add_option("--tip", tip_link,
                    "URDF: last link of the chain (default: the one end of the arm; when there "
-                   "are several, the error lists them)")
+                   "are several, or the end lies behind a gripper's finger or jaw joint, the "
+                   "error lists the candidates)")
         ->needs(urdf)
         ->type_name("LINK");
   }
@@ -255,8 +305,46 @@ struct CommonOptions {
                      " (column limits: on)");
   }
 
+  /// Adds --no-limits (ftk_design) and makes a URDF's limits apply by default.
+  void add_no_limits(CLI::App& app) {
+    urdf_limits_by_default = true;
+    CLI::Option* off = app.add_flag(
+        "--no-limits", no_limits,
+        "--urdf: design without the URDF's joint limits (by default ftk_design applies them)");
+    if (CLI::Option* on = app.get_option_no_throw("--limits")) off->excludes(on);
+  }
+
+  /// Says on stderr, for a URDF robot, which chain was taken and (for a tool that applies a
+  /// URDF's limits by default) whether the limits are on. Nothing for a DH table.
+  void describe_robot(const std::string& tool, const Robot& robot) const {
+    if (!robot.from_urdf()) return;
+    std::cerr << tool << ": " << chain_line(robot) << '\n';
+    if (!urdf_limits_by_default) return;
+    if (!limits_on())
+      std::cerr << tool << ": limits off (--no-limits)\n";
+    else if (robot.table.has_limits())
+      std::cerr << tool << ": limits on (from the URDF; --no-limits to ignore them)\n";
+  }
+
   /// The path as the user gave it, for messages.
   const std::string& given() const { return urdf_path.empty() ? dh_path : urdf_path; }
+
+#ifdef FTK_HAVE_URDF
+  /// The chain of --base/--tip; a default tip the reader cannot choose (several ends, or a
+  /// gripper's) says which option names it.
+  urdf::Chain read_urdf_chain(const std::string& file) const {
+    try {
+      return urdf::read_chain(file, base_link, tip_link);
+    } catch (const InvalidArgument& e) {
+      static constexpr std::string_view kAsk = "name the tip link";
+      const std::string_view what = e.what();
+      if (tip_link.empty() && what.size() >= kAsk.size() &&
+          what.substr(what.size() - kAsk.size()) == kAsk)
+        throw InvalidArgument(std::string(what) + " with --tip");
+      throw;
+    }
+  }
+#endif
 
   /// Reads the robot. Throws UsageError when neither --dh nor --urdf was given (or --urdf in a
   /// build without URDF support), ParseError/InvalidArgument for a bad file (file:line:col).
@@ -267,15 +355,19 @@ struct CommonOptions {
     if (!dh_path.empty()) {
       robot.file = resolve_data_file(dh_path, argv0);
       robot.table = io::read_dh_csv(robot.file);
+      if (convention) robot.table.convention = *convention;
       robot.description = robot.file;
       return robot;
     }
 #ifdef FTK_HAVE_URDF
     robot.file = resolve_data_file(urdf_path, argv0);
-    const urdf::Chain chain = urdf::read_chain(robot.file, base_link, tip_link);
+    const urdf::Chain chain = read_urdf_chain(robot.file);
     robot.table = urdf::to_dh_table(chain);
     robot.description = "the chain from link '" + chain.base_link + "' to link '" + chain.tip_link +
                         "' of " + robot.file + " (robot '" + chain.robot_name + "')";
+    robot.robot_name = chain.robot_name;
+    robot.base_link = chain.base_link;
+    robot.tip_link = chain.tip_link;
     return robot;
 #else
     throw UsageError("--urdf: this " + tool + " was built without URDF support");
@@ -284,8 +376,8 @@ struct CommonOptions {
 
   /// --limits on a table that has none measures it unlimited; says so.
   void warn_unlimited(const std::string& tool, const DhTable& table) const {
-    if (limits && !table.has_limits())
-      std::cerr << tool << ": --limits: " << given()
+    if (limits_on() && !table.has_limits())
+      std::cerr << tool << ": " << (limits ? "--limits: " : "limits: ") << given()
                 << " gives no joint limits; every joint is unlimited\n";
   }
 };
@@ -358,6 +450,19 @@ inline void check_output_path(const std::string& option, const std::string& path
   }
 }
 
+/// Throws OutputError unless the output `path` of `option` could be written now (for --out-dir,
+/// `directory`: the directory replaced as a whole): io::check_writable. Called before any work,
+/// so that a run never ends in results it cannot keep.
+inline void check_output_writable(const std::string& option, const std::string& path,
+                                  bool directory = false) {
+  if (path.empty()) return;
+  try {
+    io::check_writable(path, directory);
+  } catch (const ParseError& e) {
+    throw OutputError(option + ": " + e.what());
+  }
+}
+
 /// Writes `text` to `path` atomically, or to standard output when path is empty.
 /// Throws OutputError when it cannot.
 inline void write_output(const std::string& path, const std::string& text) {
@@ -409,15 +514,15 @@ int run_tool(const char* tool, CLI::App& app, int argc, char** argv, Body&& body
 }
 
 /// A tool's whole main(): its CLI11 app with the description, --version and the exit-code
-/// footer, the options of `Options` (a type with add_options(CLI::App&)), and run(options, argv0)
-/// under run_tool.
+/// footer, the options of `Options` (a type with add_options(CLI::App&) and kUsageErrors, the
+/// usage errors its tool can raise, for the footer), and run(options, argv0) under run_tool.
 template <typename Options, typename Run>
 int tool_main(const char* tool, const char* description, int argc, char** argv, Run&& run) {
   CLI::App app{description, tool};
   app.set_version_flag("--version", std::string(tool) + " " + FTK_VERSION_STRING);
   Options options;
   options.add_options(app);
-  app.footer(kExitCodeHelp);
+  app.footer(exit_code_help(Options::kUsageErrors));
   return run_tool(tool, app, argc, argv, [&] { return run(options, argv[0]); });
 }
 

@@ -56,6 +56,9 @@ std::string format_trace(const ftk::TraceResult& m, int n) {
 
 /// The command line of ftk_analyze.
 struct Cli {
+  static constexpr const char* kUsageErrors =
+      "bad option, no --dh or --urdf, bad --q (count, number)\n"
+      "     or --task, --convention with --urdf, an output path that is the input file";
   ftk::app::CommonOptions common;
   std::string q_degrees;  // split in configuration(), where an empty angle is an error
   bool kinematics_only = false, verify_locked = false, to_dh = false, find_max = false;
@@ -71,7 +74,8 @@ struct Cli {
         ->type_name("DEG,DEG,...");
     common.add_run(app, "Seed of every random choice (same input and seed: same row)",
                    ": the manifolds are cut where a joint reaches a limit, A_i lies inside joint "
-                   "i's limits and the optimum is the sum of the limit widths");
+                   "i's limits and the optimum is the sum of the limit widths. Off by default, "
+                   "also with --urdf (ftk_design applies a URDF's limits by default)");
     CLI::Option* to_dh_flag = app.add_flag(
         "--to-dh", to_dh,
         "Print the robot's DH CSV instead of measuring it (with base/tool placements, offsets "
@@ -136,7 +140,7 @@ struct Cli {
     o.seed = common.seed;
     o.find_max = find_max ? find_max_starts : 0;
     o.size.verify_locked = verify_locked;
-    o.size.limits = common.limits;
+    o.size.limits = common.limits_on();
     o.size.manifolds.ik_starts = ik_starts;
     o.size.manifolds.seed = common.seed;
     o.size.manifolds.trace.cond_threshold = cond_threshold;
@@ -221,8 +225,10 @@ int run(const Cli& cli, const char* argv0) {
   const std::atomic<bool>& stop = ftk::app::install_stop_handler("ftk_analyze");
   ftk::app::Robot robot = cli.common.load(argv0, "ftk_analyze");
   ftk::app::check_output_path("--trace", cli.trace_path, robot.file);
+  ftk::app::check_output_writable("--trace", cli.trace_path);
   const Eigen::VectorXd q = cli.configuration(robot.table);
   if (cli.to_dh) return print_dh(robot, q, cli);
+  cli.common.describe_robot("ftk_analyze", robot);
   cli.common.warn_unlimited("ftk_analyze", robot.table);
   const ftk::AnalyzeResult result = ftk::analyze(robot.table, q, cli.options(&stop));
   warn(result);

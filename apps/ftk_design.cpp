@@ -44,12 +44,17 @@ std::vector<std::pair<std::string, int>> backend_choices() {
 
 /// The command line of ftk_design.
 struct Cli {
+  static constexpr const char* kUsageErrors =
+      "bad option, no --dh or --urdf, bad --task, --free/--fix\n"
+      "     that leave nothing to change, --restart beyond --restarts, --convention with\n"
+      "     --urdf, --limits with --no-limits, an output path that is the input file";
   ftk::app::CommonOptions common;
   std::string out_path, out_dir;
   int backend = 0;  ///< index into backend_choices()
   std::vector<std::string> free{"a", "d", "alpha"}, fix;
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
   int restarts = 1, threads = 1, max_sweeps = 400, ik_starts = 16;
+  int restart = 0;  ///< --restart K: only restart K (1-based); 0 = all of --restarts
   long max_evaluations = 20000;
   double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2;
   bool quiet = false;
@@ -57,9 +62,16 @@ struct Cli {
   void add_options(CLI::App& app) {
     common.add_robot(app, "Baseline robot");
     common.add_run(app, "Seed of every random choice; restart k uses a seed derived from it and k",
-                   " in the measure: the optimum is the sum of the limit widths");
-    ftk::app::add_checked(app, "--restarts", restarts, "Independent seeded runs",
-                          CLI::Range(1, 100000));
+                   " in the measure: the optimum is the sum of the limit widths (with --urdf "
+                   "the default; ftk_analyze applies limits only with --limits)");
+    common.add_no_limits(app);
+    restarts_option = ftk::app::add_checked(app, "--restarts", restarts, "Independent seeded runs",
+                                            CLI::Range(1, 100000));
+    app.add_option("--restart", restart,
+                   "Run only restart K of the batch (same --seed): its row, design column K, "
+                   "is the one a run of K or more restarts prints for design K")
+        ->check(CLI::Range(1, 100000))
+        ->type_name("K");
     ftk::app::add_checked(app, "--threads", threads,
                           "Worker threads for the restarts (the CSV does not depend on it)",
                           CLI::Range(1, 1024));
@@ -117,6 +129,8 @@ struct Cli {
     static_cast<void>(option);
   }
 
+  CLI::Option* restarts_option = nullptr;
+
   std::string backend_name() const { return backend_choices()[backend].first; }
 
   /// The entries --free and --fix leave free, lengths up to --max-length.
@@ -153,9 +167,13 @@ struct Cli {
     o.measure.method = measure;
     o.measure.manifolds.ik_starts = ik_starts;
     o.measure.manifolds.seed = common.seed;
-    o.measure.limits = common.limits;
+    o.measure.limits = common.limits_on();
     o.stop = stop;
-    r.batch.restarts = restarts;
+    if (restart > 0 && restarts_option->count() > 0 && restart > restarts)
+      throw ftk::app::UsageError("--restart " + std::to_string(restart) + " is beyond --restarts " +
+                                 std::to_string(restarts));
+    r.batch.restarts = restart > 0 ? 1 : restarts;
+    r.batch.first = restart > 0 ? restart - 1 : 0;
     r.batch.threads = threads;
 #ifdef FTK_HAVE_NLOPT
     if (backend > 0)
@@ -176,13 +194,14 @@ std::function<void(int, double)> progress_line(int restarts, double optimal_size
   };
 }
 
-/// One design's row: how it was found, its size, ranges, singular configuration and table. A
-/// run that measured no design (failed, or stopped during its first measure) has empty figures.
-CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cli& cli) {
+/// One design's row: how it was found (design K is restart K), its size, ranges, singular
+/// configuration and table. A run that measured no design (failed, or stopped during its first
+/// measure) has empty figures.
+CsvRow design_row(const ftk::design::BatchDesign& design, int n, const Cli& cli) {
   const ftk::design::DesignResult& r = design.result;
   const auto figure = [&r](double x) { return r.measured ? std::optional(x) : std::nullopt; };
   CsvRow row;
-  add(row, "design", std::to_string(k + 1));
+  add(row, "design", std::to_string(design.restart + 1));
   add(row, "seed", std::to_string(design.seed));
   add(row, "backend", cli.backend_name());
   add(row, "status", ftk::design::to_string(r.status));
@@ -206,22 +225,23 @@ CsvRow design_row(int k, const ftk::design::BatchDesign& design, int n, const Cl
     add(row, "a_" + j, dh(i).a);
     add(row, "d_" + j, dh(i).d);
   }
-  add(row, "limits", cli.common.limits ? "on" : "off");
+  add(row, "limits", cli.common.limits_on() ? "on" : "off");
   return row;
 }
 
 void write_designs_into(const std::string& dir,
                         const std::vector<ftk::design::BatchDesign>& designs,
                         const ftk::app::Robot& robot) {
-  for (std::size_t k = 0; k < designs.size(); ++k) {
-    const ftk::design::DesignResult& r = designs[k].result;
+  for (const ftk::design::BatchDesign& design : designs) {
+    const ftk::design::DesignResult& r = design.result;
     if (r.table.dof() == 0) continue;
-    const std::string name = "design_" + std::to_string(k + 1);
-    const std::string note =
-        "ftk_design " FTK_VERSION_STRING " from " + robot.description + ", design " +
-        std::to_string(k + 1) + " (" + ftk::design::to_string(r.status) + "), size " +
-        ftk::io::format_double(r.size) + " of " + ftk::io::format_double(r.optimal_size) +
-        "; theta_deg is the singular configuration measured";
+    const std::string number = std::to_string(design.restart + 1);
+    const std::string name = "design_" + number;
+    const std::string note = "ftk_design " FTK_VERSION_STRING " from " + robot.description +
+                             ", design " + number + " (" + ftk::design::to_string(r.status) +
+                             "), size " + ftk::io::format_double(r.size) + " of " +
+                             ftk::io::format_double(r.optimal_size) +
+                             "; theta_deg is the singular configuration measured";
     ftk::io::write_file_atomically(dir + "/" + name + ".csv",
                                    ftk::io::format_dh_csv(r.table, note));
     ftk::io::write_urdf(dir + "/" + name + ".urdf", r.table, name);
@@ -250,23 +270,26 @@ int run(const Cli& cli, const char* argv0) {
   ftk::app::Robot robot = cli.common.load(argv0, "ftk_design");
   ftk::app::check_output_path("--out", cli.out_path, robot.file);
   ftk::app::check_output_path("--out-dir", cli.out_dir, robot.file, true);
+  ftk::app::check_output_writable("--out", cli.out_path);
+  ftk::app::check_output_writable("--out-dir", cli.out_dir, true);
   ftk::DhTable& table = robot.table;
   if (!ftk::Model<>(table).all_revolute())
     throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
   ftk::design::RunOptions options = cli.run_options(table, &stop);
+  if (!cli.quiet) cli.common.describe_robot("ftk_design", robot);
   cli.common.warn_unlimited("ftk_design", table);
   const bool progress = !cli.quiet && isatty(STDERR_FILENO);
   if (progress)
     options.batch.progress = progress_line(
-        cli.restarts,
-        ftk::JointLimits(ftk::Model<>(table), cli.common.limits).optimum(table.dof()));
+        options.batch.restarts,
+        ftk::JointLimits(ftk::Model<>(table), cli.common.limits_on()).optimum(table.dof()));
 
   const std::vector<ftk::design::BatchDesign> designs = ftk::design::run(table, options);
   if (progress) std::fputc('\n', stderr);
 
   std::vector<CsvRow> rows;
-  for (std::size_t k = 0; k < designs.size(); ++k)
-    rows.push_back(design_row(static_cast<int>(k), designs[k], table.dof(), cli));
+  for (const ftk::design::BatchDesign& design : designs)
+    rows.push_back(design_row(design, table.dof(), cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   ftk::app::write_output(cli.out_path, ftk::app::format_csv(rows));
   return ftk::app::finished_exit_code();

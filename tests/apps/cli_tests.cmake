@@ -12,13 +12,14 @@ set(_cli_work "${CMAKE_CURRENT_BINARY_DIR}/cli-work")
 #              [VALUES check...] [WORKDIR dir] [COPY src=dst] [REMOVE f] [FIXTURE f]
 #              [SETUP f] [SAVE file] [FILE f [FILE_MATCHES re]] [SAME_AS args...]
 #              [DIFFERENT_FROM args...] [IGNORE columns...] [UNCHANGED files...] [ABSENT globs...]
-#              [SAME_VALUES col=FILE:col2...] [TIMEOUT seconds])
-# UNCHANGED, ABSENT, SAME_VALUES: see run_cli.cmake.
+#              [SAME_VALUES col=FILE:col2...] [SAME_AS_ROW k] [TIMEOUT seconds])
+# UNCHANGED, ABSENT, SAME_VALUES: see run_cli.cmake. SAME_AS_ROW k: SAME_AS compares with the
+# header and data row k of the other run (COMPARE_ROW in run_cli.cmake).
 # FIXTURE: the fixture the test needs; SETUP: the fixture it sets up (e.g. a file it SAVEs
 # stdout to, relative to WORKDIR).
 function(ftk_cli_test name)
   cmake_parse_arguments(PARSE_ARGV 1 T ""
-    "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE;SETUP;SAVE;FILE;FILE_MATCHES;TIMEOUT"
+    "EXE;RC;STDOUT;STDERR;HEADER;WORKDIR;COPY;REMOVE;FIXTURE;SETUP;SAVE;FILE;FILE_MATCHES;TIMEOUT;SAME_AS_ROW"
     "ARGS;VALUES;SAME_AS;DIFFERENT_FROM;IGNORE;UNCHANGED;ABSENT;SAME_VALUES")
   if(NOT T_EXE)
     set(T_EXE "$<TARGET_FILE:ftk_analyze>")
@@ -51,6 +52,9 @@ function(ftk_cli_test name)
   if(T_SAME_AS)
     list(JOIN T_SAME_AS "|" _same)
     list(APPEND _defs "-DCOMPARE_ARGS=${_same}" "-DIGNORE_COLUMNS=${_ignore}")
+    if(T_SAME_AS_ROW)
+      list(APPEND _defs "-DCOMPARE_ROW=${T_SAME_AS_ROW}")
+    endif()
   endif()
   if(T_DIFFERENT_FROM)
     list(JOIN T_DIFFERENT_FROM "|" _other)
@@ -171,11 +175,33 @@ ftk_cli_test(analyze.missing_file RC 3 ARGS --dh no/such/arm.csv
 ftk_cli_test(analyze.directory RC 3 ARGS --dh "${_baselines}"
   STDERR "^ftk_analyze: [^\n]*baselines: error: is a directory")
 
+# --convention overrides the file's '# convention:' line: the unmarked copy of the modified table
+# read --convention modified is the modified table (same pose), and the modified table read
+# --convention standard is the unmarked copy read as it stands.
+set(_unmarked "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_modified_unmarked.csv")
+ftk_cli_test(analyze.convention_modified ARGS --dh "${_unmarked}" --convention modified
+  --kinematics-only
+  SAME_AS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_modified.csv" --kinematics-only
+  DIFFERENT_FROM --dh "${_unmarked}" --kinematics-only)
+ftk_cli_test(analyze.convention_standard
+  ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/4dof_modified.csv" --convention standard
+  --kinematics-only SAME_AS --dh "${_unmarked}" --kinematics-only)
+ftk_cli_test(analyze.convention_unknown RC 2 ARGS --dh "${_unmarked}" --convention craig
+  STDOUT "^$" STDERR "^ftk_analyze: --convention: craig not in \\{standard,modified\\}")
+# --to-dh writes the convention it read.
+ftk_cli_test(analyze.convention_to_dh ARGS --dh "${_unmarked}" --convention modified --to-dh
+  STDOUT "\n# convention: modified\n")
+
 # ---- finding the shipped baselines from anywhere ------------------------------------------------
 # From the build tree: the source data dir.
 ftk_cli_test(analyze.baseline_lookup_source ARGS --dh baselines/4dof.csv
   VALUES dof=4 task=position)
 ftk_cli_test(analyze.baseline_lookup_bare_name ARGS --dh 8dof.csv VALUES dof=8)
+# As the source tree names it (data/baselines/...), from a directory without data/.
+ftk_cli_test(analyze.baseline_lookup_data_prefix ARGS --dh data/baselines/4dof.csv
+  VALUES dof=4 task=position SAME_AS --dh "${_baselines}/4dof.csv")
+ftk_cli_test(design.baseline_lookup_data_prefix EXE "$<TARGET_FILE:ftk_design>"
+  ARGS --dh data/baselines/4dof.csv --max-evaluations 1 --quiet VALUES design=1 evaluations=1)
 if(FTK_INSTALL)
   # From an installed tree: <prefix>/bin/../share/ftk. The probe exists only in the install, so
   # finding it proves the installed lookup (not the source-tree fallback) worked.
@@ -186,6 +212,11 @@ if(FTK_INSTALL)
     VALUES ${_pa10_table_values})
   ftk_cli_test(analyze.installed_pa10 EXE "${_installed_exe}" FIXTURE ftk_installed
     ARGS --dh baselines/pa10.csv VALUES ${_pa10_table_values})
+  ftk_cli_test(analyze.baseline_lookup_installed_data_prefix EXE "${_installed_exe}"
+    FIXTURE ftk_installed ARGS --dh data/baselines/installed_probe2.csv
+    COPY "${_baselines}/pa10.csv=${FTK_TEST_PREFIX}/${CMAKE_INSTALL_DATADIR}/ftk/baselines/installed_probe2.csv"
+    REMOVE "${FTK_TEST_PREFIX}/${CMAKE_INSTALL_DATADIR}/ftk/baselines/installed_probe2.csv"
+    VALUES ${_pa10_table_values})
 endif()
 
 # ---- the full form: the size of the manifolds (docs/theory.md §4, re-measured figures) --------------
@@ -245,7 +276,7 @@ ftk_cli_test(analyze.trace_is_input RC 2 ARGS --dh arm.csv --trace ./arm.csv
 # row on stdout: the trace into a "directory" that is a file.
 ftk_cli_test(analyze.trace_unwritable RC 4 ARGS --dh "${_baselines}/4dof.csv"
   --trace "${_baselines}/4dof.csv/trace.csv"
-  STDOUT "^$" STDERR "^ftk_analyze: [^\n]*4dof\\.csv/trace\\.csv: error: cannot create the file")
+  STDOUT "^$" STDERR "^ftk_analyze: --trace: [^\n]*4dof\\.csv/trace\\.csv: error: cannot write there: [^\n]*4dof\\.csv is not a directory\n$")
 # Modified DH (Craig): the 4-joint baseline rewritten row by row (alpha_{i-1}, a_{i-1}, d_i,
 # theta_i; the last link a_4 as the tool frame) is the same arm: the pose and σ of the standard
 # table (tests/apps/dh_reference.py, ±1e-12) and its manifolds (docs/theory.md §4: 14.67 and
@@ -304,6 +335,26 @@ ftk_cli_test(analyze.limits_none_in_file ARGS --dh "${_baselines}/4dof.csv" --li
 # ---- ftk_design ---------------------------------------------------------------------------------
 set(_design "$<TARGET_FILE:ftk_design>")
 ftk_cli_test(design.help EXE "${_design}" ARGS --help STDOUT "--dh FILE.*--restarts.*--backend")
+# Each tool's exit-code footer lists the usage errors it can raise: ftk_design has no --q.
+ftk_cli_test(design.help_usage_errors EXE "${_design}" ARGS --help
+  STDOUT "\n  2  usage error \\(bad option, no --dh or --urdf, bad --task, --free/--fix")
+ftk_cli_test(analyze.help_usage_errors ARGS --help
+  STDOUT "\n  2  usage error \\(bad option, no --dh or --urdf, bad --q \\(count, number\\)")
+# --restart K runs restart K of the batch on its own: the row of design 3 of a 4-restart run,
+# digit for digit (seconds aside), its design column 3.
+ftk_cli_test(design.restart_alone EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --seed 7 --restarts 4 --restart 3 --max-evaluations 8 --quiet
+  VALUES design=3
+  SAME_AS --dh "${_baselines}/4dof.csv" --seed 7 --restarts 4 --max-evaluations 8 --quiet
+  SAME_AS_ROW 3 IGNORE seconds)
+ftk_cli_test(design.restart_without_restarts EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --seed 7 --restart 3 --max-evaluations 8 --quiet
+  VALUES design=3
+  SAME_AS --dh "${_baselines}/4dof.csv" --seed 7 --restarts 3 --max-evaluations 8 --quiet
+  SAME_AS_ROW 3 IGNORE seconds)
+ftk_cli_test(design.restart_beyond_restarts EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --restarts 2 --restart 3
+  STDOUT "^$" STDERR "^ftk_design: --restart 3 is beyond --restarts 2\n")
 # The main job: the 4-joint baseline designed to the optimum 4·2π, confirmed by the locked-joint
 # measure.
 ftk_cli_test(design.4dof EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
@@ -398,7 +449,7 @@ ftk_cli_test(design.time_limit EXE "${_design}" ARGS --dh "${_baselines}/4dof.cs
 ftk_cli_test(design.out_unwritable EXE "${_design}" RC 4
   ARGS --dh "${_baselines}/4dof.csv" --max-evaluations 1 --quiet
     --out "${_baselines}/4dof.csv/designs.csv"
-  STDOUT "^$" STDERR "^ftk_design: [^\n]*4dof\\.csv/designs\\.csv: error: cannot create the file")
+  STDOUT "^$" STDERR "^ftk_design: --out: [^\n]*4dof\\.csv/designs\\.csv: error: cannot write there: [^\n]*4dof\\.csv is not a directory\n$")
 ftk_cli_test(design.out_is_input EXE "${_design}" RC 2 ARGS --dh arm.csv --out ./arm.csv
   COPY "${_baselines}/4dof.csv=${_cli_work}/design.out_is_input/arm.csv" UNCHANGED arm.csv
   STDOUT "^$" STDERR "^ftk_design: --out: \\./arm\\.csv is the robot file")
@@ -406,12 +457,28 @@ ftk_cli_test(design.out_is_input EXE "${_design}" RC 2 ARGS --dh arm.csv --out .
 ftk_cli_test(design.out_dir_holds_input EXE "${_design}" RC 2 ARGS --dh arm.csv --out-dir .
   COPY "${_baselines}/4dof.csv=${_cli_work}/design.out_dir_holds_input/arm.csv" UNCHANGED arm.csv
   STDOUT "^$" STDERR "^ftk_design: --out-dir: \\. holds the robot file")
-# A target that cannot take the directory (a file of that name): exit 4 after the designs were
-# written into the staging directory, and nothing left behind, neither files nor that directory.
+# A target that cannot take the directory (a file of that name): exit 4 (found before the work),
+# and nothing left behind, neither files nor a staging directory.
 ftk_cli_test(design.out_dir_all_or_nothing EXE "${_design}" RC 4
   ARGS --dh "${_baselines}/4dof.csv" --max-evaluations 1 --quiet --out-dir out
   COPY "${_baselines}/4dof.csv=${_cli_work}/design.out_dir_all_or_nothing/out" UNCHANGED out
   ABSENT ".out.*" "design_*" STDOUT "^$" STDERR "^ftk_design: [^\n]*out: error: exists and is not a directory")
+
+# Outputs that cannot be written are found before the work (issue 11): the 8-joint baseline
+# designs for a minute, the checks take milliseconds, so exit 4 within the TIMEOUT shows that
+# nothing ran first.
+ftk_cli_test(design.out_dir_parent_missing EXE "${_design}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/8dof.csv" --quiet --out-dir no/such/out
+  STDOUT "^$" STDERR "^ftk_design: --out-dir: no/such/out: error: cannot write there: the directory no/such does not exist\n$")
+ftk_cli_test(design.out_dir_parent_is_file EXE "${_design}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/8dof.csv" --quiet --out-dir "${_baselines}/8dof.csv/out"
+  STDOUT "^$" STDERR "^ftk_design: --out-dir: [^\n]*8dof\\.csv/out: error: cannot write there: [^\n]*8dof\\.csv is not a directory\n$")
+ftk_cli_test(design.out_is_directory EXE "${_design}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/8dof.csv" --quiet --out "${_baselines}"
+  STDOUT "^$" STDERR "^ftk_design: --out: [^\n]*baselines: error: is a directory, not a file\n$")
+ftk_cli_test(analyze.trace_parent_missing RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/8dof.csv" --trace no/such/trace.csv
+  STDOUT "^$" STDERR "^ftk_analyze: --trace: no/such/trace\\.csv: error: cannot write there: the directory no/such does not exist\n$")
 
 # ---- interrupts: SIGINT or SIGTERM stops a run (exit 5, the designs so far written whole, the
 # ones under way with status interrupted and their size so far), a second SIGINT exits at once
@@ -498,9 +565,52 @@ if(FTK_HAVE_URDF)
     VALUES limits=on "optimal_size~36.4773813:36.4773814" "range_1<5.9342" "range_2<4.1888"
            "range_4~0:1e-6" "range_7<6.1087" "size>0")
   # ...and ftk_design takes it as it takes the URDF.
+  # (ftk_design applies a URDF's limits by default, a table's with --limits.)
   ftk_cli_test(design.urdf_to_dh_baseline EXE "${_design}" FIXTURE iiwa_csv
-    ARGS --dh "${_iiwa_csv}" --max-evaluations 3 --quiet
+    ARGS --dh "${_iiwa_csv}" --limits --max-evaluations 3 --quiet
     SAME_AS --urdf "${_iiwa}" --max-evaluations 3 --quiet IGNORE seconds)
+  ftk_cli_test(design.urdf_no_limits_as_dh EXE "${_design}" FIXTURE iiwa_csv
+    ARGS --dh "${_iiwa_csv}" --max-evaluations 3 --quiet VALUES limits=off
+    SAME_AS --urdf "${_iiwa}" --no-limits --max-evaluations 3 --quiet IGNORE seconds)
+
+  # URDF defaults (issue 11). The chain taken is said on stderr; ftk_analyze measures without
+  # limits unless --limits, ftk_design applies the URDF's unless --no-limits.
+  set(_panda "${_urdf_data}/panda_like.urdf")
+  set(_chain_panda "chain 'panda_link0' -> 'panda_hand' of robot 'panda_like' \\([^\n]*panda_like\\.urdf\\), 7 joints\n")
+  ftk_cli_test(analyze.urdf_chain_echoed ARGS --urdf "${_iiwa}" --q ${_iiwa_q}
+    VALUES limits=off "optimal_size~43.9822:43.9823"
+    STDERR "^ftk_analyze: chain 'world' -> 'tcp' of robot 'kuka_iiwa7' \\([^\n]*kuka_iiwa7\\.urdf\\), 7 joints\n")
+  # The Panda-like arm designed inside its limits by default: limits on in the row and in the
+  # written table, and the configuration measured inside every joint's limits (the file's
+  # <limit> values in degrees; joint 4: -3.0718..-0.0698 rad).
+  ftk_cli_test(design.urdf_limits_by_default EXE "${_design}"
+    ARGS --urdf "${_panda}" --max-evaluations 4 --out-dir out
+    STDERR "^ftk_design: ${_chain_panda}ftk_design: limits on \\(from the URDF"
+    VALUES limits=on "theta_1~-166.0030619:166.0030619" "theta_2~-101.0010001:101.0010001"
+      "theta_3~-166.0030619:166.0030619" "theta_4~-176.0011755:-3.9992454"
+      "theta_5~-166.0030619:166.0030619" "theta_6~-1.0026761:215.0024126"
+      "theta_7~-166.0030619:166.0030619"
+    FILE out/design_1.csv FILE_MATCHES "min_deg,max_deg\n[^\n]*\n[^\n]*\n[^\n]*\n[^\n]*,-176\\.00[0-9]*,-3\\.99[0-9]*\n")
+  ftk_cli_test(design.urdf_no_limits EXE "${_design}"
+    ARGS --urdf "${_panda}" --no-limits --max-evaluations 1
+    STDERR "^ftk_design: ${_chain_panda}ftk_design: limits off \\(--no-limits\\)\n" VALUES limits=off)
+  ftk_cli_test(design.urdf_limits_and_no_limits EXE "${_design}" RC 2
+    ARGS --urdf "${_panda}" --limits --no-limits
+    STDOUT "^$" STDERR "^ftk_design: --(no-)?limits excludes --(no-)?limits")
+  ftk_cli_test(analyze.convention_with_urdf RC 2 ARGS --urdf "${_panda}" --convention modified
+    STDOUT "^$" STDERR "^ftk_analyze: --(urdf|convention) excludes --(urdf|convention)")
+  # A gripper's jaw is never the default tip: the Z1-like arm's one end lies behind the revolute
+  # jointGripper. Named, the arm's end before the gripper is a 6-joint chain, stretched out along
+  # x at q = 0: x = -0.35 + 0.218 + 0.07 + 0.0492 + 0.051, z = 0.0585 + 0.045 + 0.057.
+  set(_z1 "${_urdf_data}/z1_like.urdf")
+  ftk_cli_test(analyze.urdf_error_gripper_tip RC 3 ARGS --urdf "${_z1}" STDOUT "^$" STDERR
+    "^ftk_analyze: [^\n]*/z1_like\\.urdf: error: the default tip 'gripperMover' is a gripper's: joint 'jointGripper' is named like a finger, jaw, gripper or claw, [^\n]*candidate ends: 'gripperStator' \\(6 joints, where the arm ends before the gripper\\), 'gripperMover' \\(7 joints, through the gripper joint 'jointGripper'\\); name the tip link with --tip\n$")
+  ftk_cli_test(design.urdf_error_gripper_tip EXE "${_design}" RC 3 ARGS --urdf "${_z1}"
+    STDOUT "^$" STDERR "^ftk_design: [^\n]*/z1_like\\.urdf: error: the default tip 'gripperMover' is a gripper's")
+  ftk_cli_test(analyze.urdf_gripper_tip_named ARGS --urdf "${_z1}" --tip gripperStator
+    --kinematics-only VALUES dof=6 "x~0.0381999999:0.0382000001" "y~-1e-12:1e-12"
+    "z~0.1604999999:0.1605000001"
+    STDERR "^ftk_analyze: chain 'link00' -> 'gripperStator' of robot 'z1_like' [^\n]*, 6 joints\n$")
   # A chain with a rotated mount (# base:), skew, parallel and intersecting axes and a turned
   # tool frame (# tool:): both paths within 1e-12 of the URDF's own kinematics.
   set(_awkward_q "10,20,30,40,50,60,70")
@@ -547,7 +657,7 @@ if(FTK_HAVE_URDF)
   ftk_urdf_error(no_robot "${_urdf_data}/no_robot.urdf"
     "[^\n]*/no_robot\\.urdf:2:1: error: the document element is <sdf>, expected <robot>\n$")
   ftk_urdf_error(branch "${_urdf_data}/branch.urdf"
-    "[^\n]*/branch\\.urdf: error: the tip link is ambiguous: [^\n]*'left_hand' \\(2 joints\\), 'right_hand' \\(2 joints\\); name the tip link\n$")
+    "[^\n]*/branch\\.urdf: error: the tip link is ambiguous: [^\n]*'left_hand' \\(2 joints\\), 'right_hand' \\(2 joints\\); name the tip link with --tip\n$")
   ftk_urdf_error(cycle "${_urdf_data}/cycle.urdf"
     "[^\n]*/cycle\\.urdf:13:3: error: link 'l1' is the child of joint 'j1' and of joint 'back'")
   ftk_urdf_error(prismatic "${_urdf_data}/prismatic.urdf"

@@ -9,6 +9,8 @@
 #   EXPECT_FILE_MATCHES  a regex its content must match
 #   COMPARE_ARGS    "|"-separated arguments of a second run whose stdout must equal the first's,
 #                   once the columns named in IGNORE_COLUMNS ("|"-separated) are dropped
+#   COMPARE_ROW     with COMPARE_ARGS: compare with the header and data row COMPARE_ROW (1-based)
+#                   of the second run's stdout only (one restart against a batch's row)
 #   DIFFERENT_ARGS  the same for a run whose stdout must differ from the first's (both may be
 #                   given: e.g. the same seed gives the same row and another seed another one)
 #   SAVE_STDOUT     a file (relative to WORKDIR) that receives stdout, for tests that read it
@@ -159,6 +161,17 @@ function(_compare_run args expect_different)
   execute_process(COMMAND "${EXE}" ${_args2}
     WORKING_DIRECTORY "${WORKDIR}"
     RESULT_VARIABLE rc2 OUTPUT_VARIABLE out2 ERROR_VARIABLE err2)
+  if(DEFINED COMPARE_ROW AND NOT expect_different)
+    string(REPLACE "\n" ";" _lines2 "${out2}")
+    list(LENGTH _lines2 _n2)
+    if(_n2 GREATER COMPARE_ROW)
+      list(GET _lines2 0 _h2)
+      list(GET _lines2 ${COMPARE_ROW} _r2)
+      set(out2 "${_h2}\n${_r2}\n")
+    else()
+      set(out2 "<no data row ${COMPARE_ROW}>\n${out2}")
+    endif()
+  endif()
   _drop_columns("${out}" _a)
   _drop_columns("${out2}" _b)
   set(_f "${_failures}")

@@ -24,6 +24,10 @@ namespace ftk::design {
 
 struct BatchOptions {
   int restarts = 1;
+  /// Index of the first restart run: restarts first .. first + restarts - 1, each seeded and
+  /// started as in a batch from 0, so {first = k, restarts = 1} is restart k of any larger batch
+  /// on its own.
+  int first = 0;
   int threads = 1;
   double duplicate_tolerance = 1e-3;  ///< designs closer than this in every entry of p are one
   /// Called (under a lock) after each restart: restarts done, best size so far.
@@ -66,9 +70,11 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
   std::mutex lock;
   int done = 0;
   double best = 0;
+  const int first = std::max(0, batch.first);
   const auto worker = [&] {
-    for (int k = next++; k < restarts; k = next++) {
+    for (int i = next++; i < restarts; i = next++) {
       if (stop_requested(options.stop)) break;
+      const int k = first + i;
       DesignOptions o = options;
       o.seed = restart_seed(options.seed, k);
       DhTable start = baseline;
@@ -81,10 +87,10 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
       d.seed = o.seed;
       d.result = make_backend(start, o).run();
       std::lock_guard<std::mutex> guard(lock);
-      out[k] = std::move(d);
-      ran[k] = true;
+      out[i] = std::move(d);
+      ran[i] = true;
       ++done;
-      best = std::max(best, out[k].result.size);
+      best = std::max(best, out[i].result.size);
       if (batch.progress) batch.progress(done, best);
     }
   };
@@ -96,9 +102,9 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
 
   // Near-duplicates once: the first restart that found a design keeps it.
   std::vector<BatchDesign> unique;
-  for (int k = 0; k < restarts; ++k) {
-    if (!ran[k]) continue;
-    BatchDesign& d = out[k];
+  for (int i = 0; i < restarts; ++i) {
+    if (!ran[i]) continue;
+    BatchDesign& d = out[i];
     bool dup = false;
     for (const BatchDesign& u : unique)
       dup = dup || (u.result.status == d.result.status &&

@@ -54,7 +54,8 @@ class SizeObjective {
     return limits_.template random_configuration<N>(rng, baseline_->dof());
   }
 
-  /// Measures design p from start configuration q_start; false if no singularity was reached.
+  /// Measures design p from start configuration q_start; false if no singularity was reached
+  /// (inside the joint limits, when the measure applies them).
   bool evaluate(Eigen::VectorXd p, const JointVector& q_start, Evaluation<N>& out) const {
     out.ok = false;
     space_->clamp(p);
@@ -66,6 +67,9 @@ class SizeObjective {
     if (!q.allFinite() || !drive_to_singularity<T, N>(model, q, singular_).converged())
       return false;
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
+    // With the limits applied, a singularity the arm cannot reach inside them is no design
+    // location: its manifolds would be scored from outside the workspace the joints allow.
+    if (!limits_.inside(q)) return false;
     out.report = measure_size<T, N>(model, q, measure_);
     out.size = out.report.size;
     out.q = q;

@@ -9,6 +9,10 @@
 // to the target); commit() puts it in the target's place in one step (an existing target
 // directory is exchanged with it and then removed); without commit() the destructor removes it,
 // so a failed run leaves the target as it was.
+//
+// check_writable: the same steps up to the first write, undone at once (a probe file created
+// and removed beside the target), so that a run can refuse an output it could not write before
+// it starts the work whose results it would lose.
 #pragma once
 
 #include <fcntl.h>
@@ -101,6 +105,47 @@ inline void write_file_atomically(const std::string& path, const std::string& co
     throw ParseError(path, 0, 0, "cannot replace the file (" + detail::errno_text(error) + ")");
   }
   detail::sync_directory(std::filesystem::path(path).parent_path());
+}
+
+/// Throws ParseError `path: error: ...` unless write_file_atomically(path, ...) (or, with
+/// `directory`, a StagedDirectory of `path`) could put its output there now: the parent exists
+/// and is a directory, a file can be created in it (a probe, created with O_EXCL like the
+/// temporary file and removed at once) and the target, where it exists, is not a directory (for
+/// a file) or is one (for a directory).
+inline void check_writable(const std::string& path, bool directory = false) {
+  namespace fs = std::filesystem;
+  std::string target = path;
+  while (directory && target.size() > 1 && target.back() == '/') target.pop_back();
+  if (target.empty()) throw ParseError(path, 0, 0, "empty path");
+  const fs::path parent =
+      fs::path(target).parent_path().empty() ? fs::path(".") : fs::path(target).parent_path();
+  std::error_code ec;
+  const fs::file_status dir = fs::status(parent, ec);
+  if (!fs::exists(dir))
+    throw ParseError(path, 0, 0,
+                     "cannot write there: the directory " + parent.string() + " does not exist");
+  if (!fs::is_directory(dir))
+    throw ParseError(path, 0, 0, "cannot write there: " + parent.string() + " is not a directory");
+  const fs::file_status existing = fs::status(target, ec);
+  if (!directory && fs::is_directory(existing))
+    throw ParseError(path, 0, 0, "is a directory, not a file");
+  if (directory && fs::exists(existing) && !fs::is_directory(existing))
+    throw ParseError(path, 0, 0, "exists and is not a directory");
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path probe = detail::temporary_sibling(target);
+    const int fd =
+        ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      ::unlink(probe.c_str());
+      return;
+    }
+    if (const int error = errno; error != EEXIST)
+      throw ParseError(
+          path, 0, 0,
+          "cannot create a file in " + parent.string() + " (" + detail::errno_text(error) + ")");
+  }
+  throw ParseError(path, 0, 0, "cannot create a temporary file beside it");
 }
 
 /// A directory of outputs that appears at its target all at once, or not at all.
