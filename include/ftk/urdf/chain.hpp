@@ -348,14 +348,20 @@ inline std::string gripper_joint_reason(const ::urdf::Joint& j,
   return "";
 }
 
+/// Each joint that another joint mimics → that other joint.
+inline std::map<std::string, std::string> mimicked_joints(const ::urdf::ModelInterface& model) {
+  std::map<std::string, std::string> mimicked_by;
+  for (const auto& entry : model.joints_)
+    if (entry.second->mimic) mimicked_by.emplace(entry.second->mimic->joint_name, entry.first);
+  return mimicked_by;
+}
+
 /// The gripper part at the end of the path from `base` to `tip` (`joints` arm joints on it), or
 /// an empty one: the trailing revolute joints that are gripper joints, fixed joints between
 /// them passed over.
 inline GripperPart gripper_part(const ::urdf::ModelInterface& model, const ::urdf::Link& base,
-                                const ::urdf::Link& tip, int joints) {
-  std::map<std::string, std::string> mimicked_by;
-  for (const auto& entry : model.joints_)
-    if (entry.second->mimic) mimicked_by.emplace(entry.second->mimic->joint_name, entry.first);
+                                const ::urdf::Link& tip, int joints,
+                                const std::map<std::string, std::string>& mimicked_by) {
   GripperPart part;
   int arm = joints;
   std::size_t steps = 0;
@@ -385,10 +391,14 @@ inline ::urdf::LinkConstSharedPtr default_tip(const ::urdf::ModelInterface& mode
   if (tips.empty())
     where.fail(where.find("link", base.name),
                "no revolute or continuous joint below link '" + printable(base.name) + "'");
+  // Only the ends a message lists are looked at (each a walk up its path), so that a tree of
+  // many ends costs no more than the ends' list.
+  const std::map<std::string, std::string> mimicked_by = mimicked_joints(model);
   std::vector<GripperPart> grippers;
   bool any_gripper = false;
-  for (const ArmEnd& e : tips) {
-    grippers.push_back(gripper_part(model, base, *t.nodes[e.node].link, e.arm_joints));
+  for (std::size_t k = 0; k < tips.size() && k < 20; ++k) {
+    const ArmEnd& e = tips[k];
+    grippers.push_back(gripper_part(model, base, *t.nodes[e.node].link, e.arm_joints, mimicked_by));
     any_gripper = any_gripper || grippers.back();
   }
   if (tips.size() == 1 && !any_gripper) return model.getLink(t.nodes[tips.front().node].link->name);
