@@ -75,13 +75,13 @@ inline std::string joint_list(const std::vector<int>& joints) {
 /// standard DH".
 inline std::string robot_summary(const Robot& robot, Task task, int dof) {
   std::string s = robot.file;
-  if (robot.urdf)
+  if (robot.from_urdf())
     s += ", robot '" + robot.robot_name + "', chain " + robot.base_link + " \u2192 " +
          robot.tip_link;
   const int m = task_dim(task);
   s += detail::format("\n  %d joints, task %s (m = %d, redundancy %d), %s DH", dof, to_string(task),
                       m, dof - m, to_string(robot.table.convention));
-  if (robot.urdf) s += " (converted from the URDF)";
+  if (robot.from_urdf()) s += " (converted from the URDF)";
   return s + "\n";
 }
 

@@ -55,9 +55,10 @@ class SizeObjective {
     return limits_.template random_configuration<N>(rng, baseline_->dof());
   }
 
-  /// Measures design p from start configuration q_start; false if no singularity was reached.
-  /// `exact_angles`: the singular configuration is first moved (by a rounding error) to angles
-  /// a DH CSV holds exactly (io::snap_angle), for a design that is written with it.
+  /// Measures design p from start configuration q_start; false if no singularity was reached
+  /// (inside the joint limits, when the measure applies them). `exact_angles`: the singular
+  /// configuration is first moved (by a rounding error) to angles a DH CSV holds exactly
+  /// (io::snap_angle), for a design that is written with it.
   bool evaluate(Eigen::VectorXd p, const JointVector& q_start, Evaluation<N>& out,
                 bool exact_angles = false) const {
     out.ok = false;
@@ -72,6 +73,9 @@ class SizeObjective {
     for (int i = 0; i < q.size(); ++i) q[i] = wrap_angle(q[i]);
     if (exact_angles)
       for (int i = 0; i < q.size(); ++i) q[i] = io::snap_angle(q[i]);
+    // With the limits applied, a singularity the arm cannot reach inside them is no design
+    // location: its manifolds would be scored from outside the workspace the joints allow.
+    if (!limits_.inside(q)) return false;
     out.report = measure_size<T, N>(model, q, measure_);
     out.size = out.report.size;
     out.q = q;
