@@ -56,9 +56,7 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"manifolds", "-", "self-motion manifolds found through the location"},
     {"singular_points", "-", "singular points met on them"},
     {"min_cond", "-", "smallest condition number met on them (empty: no regular point)"},
-    {"frac_cond_below", "-",
-     "share with cond < --cond-threshold: of the traced arc length (redundancy 1), of the "
-     "configurations the locked sweep and eq. 7 visit (>= 2); empty: none regular"},
+    {"frac_cond_below", "-", "share of the manifolds with cond < --cond-threshold (README)"},
     {"range_i_rad", "rad", "joint i's range: the part of its circle the manifolds cover"},
     {"size_locked_rad", "rad", "the locked-joint measure (--verify-locked, redundancy >= 2)"},
     {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
@@ -71,7 +69,7 @@ const std::vector<ftk::app::ColumnDoc> kTraceColumns = {
     {"s_rad", "rad", "arc length along the branch in joint space (traced rows)"},
     {"theta_i_deg", "deg", "the sample's configuration"},
     {"cond", "-", "its condition number (empty where the Jacobian is singular)"},
-    {"source", "-", "traced (the tracer's samples), locked (the locked sweep's solutions) or eq7"},
+    {"source", "-", "traced (tracer), locked (locked-joint sweep) or eq7 (eq. 7 walk)"},
     {"joint", "-", "locked: the joint held; eq7: the joint walked (empty at a start)"},
 };
 

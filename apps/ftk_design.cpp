@@ -49,7 +49,7 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"alpha_i_deg", "deg", "DH twist of joint i"},
     {"a_i_m", "m", "DH length of joint i"},
     {"d_i_m", "m", "DH offset of joint i"},
-    {"limits", "-", "on with --limits, else off"},
+    {"limits", "-", "on with --limits, or --urdf without --no-limits; else off"},
 };
 
 /// The --help footer: the columns of the result.

@@ -68,6 +68,20 @@ if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   string(APPEND _failures "stderr does not match '${EXPECT_STDERR}'\n")
 endif()
 
+# No output of any test holds inf or nan (a figure not computed is an empty cell): stdout, the
+# file checked, and stderr outside the quotes in which a message echoes the user's input.
+set(_nonfinite "(^|[^a-z0-9_])[-+]?(inf|infinity|nan)([^a-z0-9_]|$)")
+set(_outputs "${out}")
+if(DEFINED EXPECT_FILE AND EXISTS "${WORKDIR}/${EXPECT_FILE}")
+  file(READ "${WORKDIR}/${EXPECT_FILE}" _written)
+  string(APPEND _outputs "\n${_written}")
+endif()
+string(REGEX REPLACE "'[^'\n]*'" "''" _err_unquoted "${err}")
+string(TOLOWER "${_outputs}\n${_err_unquoted}" _outputs)
+if(_outputs MATCHES "${_nonfinite}")
+  string(APPEND _failures "the output holds '${CMAKE_MATCH_0}': inf or nan\n")
+endif()
+
 if(DEFINED EXPECT_FILE)
   if(NOT EXISTS "${WORKDIR}/${EXPECT_FILE}")
     string(APPEND _failures "no file ${EXPECT_FILE} was written\n")
