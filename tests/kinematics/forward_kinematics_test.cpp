@@ -158,6 +158,51 @@ TEST(ForwardKinematics, FixedSizeModelMatchesReference) {
   EXPECT_EIGEN_NEAR(data.tool.matrix(), reference_tool(table, q), 1e-12);
 }
 
+// The model's precomputed cos/sin alpha must give the same bits as computing them per link:
+// the designs and figures are compared bit for bit across versions. The expected product uses
+// the per-call dh_transform, which takes alpha itself.
+TEST(ForwardKinematics, PrecomputedTwistGivesTheSameBitsAsPerLinkTransforms) {
+  Rng rng(31);
+  RobotSweep sweep;
+  sweep.first_dof = 1;
+  sweep.last_dof = 10;
+  sweep.trials = 3;
+  sweep.adjust = [](RandomRobotOptions& o, const RobotCase& c) {
+    o.base_and_tool = c.trial % 2 == 0;
+  };
+  for_each_random_robot(rng, sweep, [](const ftk::DhTable& table, const RobotCase&) {
+    const ftk::ModelX model(table);
+    ftk::DataX data(model);
+    const Eigen::VectorXd q = table.configuration();
+    ftk::forward_kinematics(model, data, q);
+    Eigen::Isometry3d T = table.base;
+    for (int i = 0; i < table.dof(); ++i) {
+      const ftk::DhRow& r = table.rows[i];
+      const bool revolute = r.type == JointType::revolute;
+      T = T * ftk::dh_transform(table.convention, r.alpha, r.a, revolute ? r.d : r.d + q[i],
+                                revolute ? q[i] + r.offset : r.offset);
+      EXPECT_EIGEN_NEAR(data.frames[i + 1].matrix(), T.matrix(), 0);
+    }
+    EXPECT_EIGEN_NEAR(data.tool.matrix(), (T * table.tool).matrix(), 0);
+  });
+}
+
+// Model and the kinematics are generic in Scalar; float runs agree with double to float
+// precision.
+TEST(ForwardKinematics, FloatModelAgreesWithDouble) {
+  Rng rng(8);
+  RandomRobotOptions opt = random_robot_options(6);
+  opt.convention = Convention::modified;
+  opt.prismatic_probability = 0.3;
+  const ftk::DhTable table = random_dh_table(rng, opt);
+  const ftk::Model<6, float> model(table);
+  ftk::Data<6, float> data(model);
+  const Eigen::Matrix<double, 6, 1> q = table.configuration();
+  ftk::compute_kinematics(model, data, q.cast<float>());
+  EXPECT_EIGEN_NEAR(data.tool.matrix().cast<double>(), reference_tool(table, q), 1e-5);
+  EXPECT_EIGEN_NEAR(data.J.cast<double>(), fd_geometric_jacobian(table, q), 1e-5);
+}
+
 // ---- the geometric Jacobian against finite differences -------------------------------------
 
 TEST(Jacobian, MatchesFiniteDifferencesOfTheToolPose) {

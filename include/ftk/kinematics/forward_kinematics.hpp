@@ -17,13 +17,16 @@
 
 namespace ftk {
 
-/// The link transform of one DH row (closed form of the four elementary motions).
+/// The link transform of one DH row from ca = cos(alpha), sa = sin(alpha) (closed form of the four
+/// elementary motions). Model precomputes cos/sin alpha, so forward kinematics pays only for the
+/// sincos of theta.
 template <typename Scalar>
-Eigen::Transform<Scalar, 3, Eigen::Isometry> dh_transform(Convention convention, Scalar alpha,
-                                                          Scalar a, Scalar d, Scalar theta) {
+Eigen::Transform<Scalar, 3, Eigen::Isometry> dh_transform_cs(Convention convention, Scalar ca,
+                                                             Scalar sa, Scalar a, Scalar d,
+                                                             Scalar theta) {
   using std::cos;
   using std::sin;
-  const Scalar ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
+  const Scalar ct = cos(theta), st = sin(theta);
   Eigen::Transform<Scalar, 3, Eigen::Isometry> T;
   T.matrix().row(3) << 0, 0, 0, 1;
   if (convention == Convention::standard) {
@@ -36,6 +39,15 @@ Eigen::Transform<Scalar, 3, Eigen::Isometry> dh_transform(Convention convention,
         st * sa, ct * sa, ca, d * ca;
   }
   return T;
+}
+
+/// The link transform of one DH row.
+template <typename Scalar>
+Eigen::Transform<Scalar, 3, Eigen::Isometry> dh_transform(Convention convention, Scalar alpha,
+                                                          Scalar a, Scalar d, Scalar theta) {
+  using std::cos;
+  using std::sin;
+  return dh_transform_cs(convention, Scalar(cos(alpha)), Scalar(sin(alpha)), a, d, theta);
 }
 
 /// Fills data.frames, data.tool, data.axes and data.origins for configuration q.
@@ -51,7 +63,8 @@ void forward_kinematics(const Model<N, Scalar>& model, Data<N, Scalar>& data,
     const Scalar theta = revolute ? Scalar(q[i]) + model.offset()[i] : model.offset()[i];
     const Scalar d = revolute ? model.d()[i] : model.d()[i] + Scalar(q[i]);
     data.frames[i + 1] =
-        data.frames[i] * dh_transform(model.convention(), model.alpha()[i], model.a()[i], d, theta);
+        data.frames[i] * dh_transform_cs(model.convention(), model.cos_alpha()[i],
+                                         model.sin_alpha()[i], model.a()[i], d, theta);
     const auto& joint_frame = standard ? data.frames[i] : data.frames[i + 1];
     data.axes.col(i) = joint_frame.linear().col(2);
     data.origins.col(i) = joint_frame.translation();

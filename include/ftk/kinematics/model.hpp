@@ -26,6 +26,8 @@ class Model {
   explicit Model(const DhTable& table)
       : n_(checked_dof(table)),
         alpha_(n_),
+        cos_alpha_(n_),
+        sin_alpha_(n_),
         a_(n_),
         d_(n_),
         offset_(n_),
@@ -51,6 +53,15 @@ class Model {
       upper_[i] = Scalar(r.upper);
       types_[i] = r.type;
     }
+    // alpha is constant per joint, so its cos/sin are paid once here and forward kinematics
+    // computes one sincos (of theta) per joint instead of two. The unqualified calls let
+    // Scalar types with their own cos/sin (autodiff) be found by ADL.
+    using std::cos;
+    using std::sin;
+    for (int i = 0; i < n_; ++i) {
+      cos_alpha_[i] = cos(alpha_[i]);
+      sin_alpha_[i] = sin(alpha_[i]);
+    }
     if (!base_.matrix().allFinite() || !tool_.matrix().allFinite())
       throw InvalidArgument("ftk::Model: base or tool transform is not finite");
   }
@@ -61,6 +72,8 @@ class Model {
 
   int dof() const { return n_; }
   const Vector& alpha() const { return alpha_; }
+  const Vector& cos_alpha() const { return cos_alpha_; }  ///< cos(alpha_i), element-wise
+  const Vector& sin_alpha() const { return sin_alpha_; }  ///< sin(alpha_i), element-wise
   const Vector& a() const { return a_; }
   const Vector& d() const { return d_; }
   const Vector& offset() const { return offset_; }
@@ -108,7 +121,7 @@ class Model {
   }
 
   int n_;
-  Vector alpha_, a_, d_, offset_, lower_, upper_;
+  Vector alpha_, cos_alpha_, sin_alpha_, a_, d_, offset_, lower_, upper_;
   std::vector<JointType> types_;
   Convention convention_;
   Transform base_, tool_;
