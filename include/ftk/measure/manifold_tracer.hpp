@@ -54,6 +54,8 @@ class ManifoldTracer {
   static constexpr int m = TaskTraits<T>::m;
   using JointVector = Eigen::Matrix<double, N, 1>;
   using Transform = Eigen::Isometry3d;
+  /// How close to the traced polylines a start lies on a manifold traced already [rad].
+  static constexpr double kOnTraced = 2e-3;
 
   ManifoldTracer(const Model<N>& model, TraceOptions options = {})
       : options_(options),
@@ -61,7 +63,10 @@ class ManifoldTracer {
         corrector_(model, options),
         model_(&model),
         scale_(tracer::arm_scale(model)),
-        n_(model.dof()) {
+        n_(model.dof()),
+        // Indexed for the on-traced tests' radii (starts here, probes in choose_set_walks) and
+        // for segments of up to a step.
+        traced_(std::max(kOnTraced, 0.3 * options.probe_radius), options.step_max) {
     if (n_ != m + 1)
       throw InvalidArgument("ManifoldTracer: redundancy 1 needs n = m + 1 joints (n = " +
                             std::to_string(n_) + ", m = " + std::to_string(m) + ")");
@@ -81,15 +86,16 @@ class ManifoldTracer {
   const TraceOptions& options() const { return options_; }
   const JointLimits& limits() const { return limits_; }
 
-  /// Distance (on the torus) from q to the traced polylines; it stops at the first sample or
-  /// segment closer than `enough` (and returns that distance).
+  /// Distance (on the torus) from q to the traced polylines; with enough > 0 it stops at the
+  /// first sample or segment closer than `enough` and returns that distance, or else some
+  /// distance ≥ enough (tracer::TracedRecord::distance).
   double distance_to_traced(const JointVector& q, double enough = 0) const {
     return traced_.distance(q, enough);
   }
 
   /// Traces the whole manifold through q (a solution of f(q) = x_d), with all its branches.
   /// Returns false, tracing nothing, when q lies on a manifold traced before or is no solution.
-  bool trace_manifold(JointVector q, double on_traced_tolerance = 2e-3) {
+  bool trace_manifold(JointVector q, double on_traced_tolerance = kOnTraced) {
     if (!q.allFinite() || !corrector_.correct(q, 0.1) || !limits_.inside(q)) return false;
     if (distance_to_traced(q, on_traced_tolerance) < on_traced_tolerance) return false;
     if (corrector_.sigma_ratio() < Corrector::kSetRatio && singular_set_of(q) >= 0) return false;
