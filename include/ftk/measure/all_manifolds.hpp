@@ -4,13 +4,20 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "ftk/kinematics/data.hpp"
+#include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/ik.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/manifold_tracer.hpp"
+#include "ftk/measure/tracer/exact_circles.hpp"
 #include "ftk/random.hpp"
 
 namespace ftk {
@@ -19,7 +26,50 @@ struct ManifoldsOptions {
   TraceOptions trace;
   int ik_starts = 32;      ///< random IK starts looking for further manifolds (0: the start's only)
   std::uint64_t seed = 1;  ///< fixes every random choice
+  /// Solve each start to kEarlyTolerance first and drop it there when it already lies on a
+  /// traced manifold; the others are solved again from the start, in full. The same manifolds
+  /// and sizes either way, bit for bit; off by default because IkSolver cannot resume an
+  /// iteration (its damping restarts), so the starts solved again cost more than the
+  /// iterations the dropped ones save (about 2 of their ~30).
+  bool reject_early = false;
 };
+
+namespace detail {
+
+/// The task distance to which a start is solved before the on-traced test.
+inline constexpr double kEarlyTolerance = 1e-4;
+
+// Whether the full IK solve, continued from its iterate q (task error ‖e‖ ≤ kEarlyTolerance),
+// reaches a solution that trace_manifold() finds on a traced manifold, so that the rest of the
+// solve can be skipped (docs/theory.md §3 "All manifolds of a location": a start on a traced
+// manifold adds nothing). The steps from q on are J⁺_λ e, ‖J⁺‖ = 1/σ_m: the first moves
+// η ≤ ‖e‖/σ_m. With ‖∂J/∂θ‖ bounded by the arm's size L, the Newton–Kantorovich condition
+// h = L·‖e‖/σ_m² ≤ 1/4 puts the solution the iteration converges to within
+// (1 − √(1 − 2h))/h·η ≤ 1.18·η of q; 4η leaves room for the damping and trace_manifold()'s final
+// correction. The distance to the traced segments changes by at most the distance moved, so q
+// closer than kOnTraced − 4η puts the solution within kOnTraced, where trace_manifold() rejects
+// it. Near a singular point (σ_m small) the condition fails or the margin is too wide, and the
+// start is solved in full.
+template <Task T, int N>
+bool on_traced_early(const ManifoldTracer<T, N>& tracer, const Model<N>& model, Data<N>& data,
+                     const Eigen::Isometry3d& x_d, const Eigen::Matrix<double, N, 1>& q,
+                     double scale) {
+  constexpr int m = TaskTraits<T>::m;
+  constexpr double on_traced = ManifoldTracer<T, N>::kOnTraced;
+  if (!(tracer.distance_to_traced(q, on_traced) < on_traced)) return false;
+  compute_kinematics(model, data, q);
+  const double e = task_error<T>(x_d, data.tool).norm();
+  const Eigen::Matrix<double, m, m> JJt =
+      task_jacobian<T>(data) * task_jacobian<T>(data).transpose();
+  const double s2 =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m, m>>(JJt, Eigen::EigenvaluesOnly)
+          .eigenvalues()[0];  // σ_m²
+  if (!(scale * e <= 0.25 * s2)) return false;
+  const double within = on_traced - 4 * e / std::sqrt(s2);
+  return within > 0 && tracer.distance_to_traced(q, within) < within;
+}
+
+}  // namespace detail
 
 /// Traces every manifold of x_d found from `start` (a solution, e.g. the singular
 /// configuration) and from `options.ik_starts` seeded random IK starts (inside the joint
@@ -32,11 +82,29 @@ TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
   tracer.reset(x_d);
   tracer.trace_manifold(start);
   IkSolver<T, N> ik(model);
+  // The same iteration stopped at kEarlyTolerance: its iterates are the full solve's first ones.
+  std::optional<IkSolver<T, N>> loose;
+  std::optional<Data<N>> data;
+  if (options.reject_early) {
+    IkOptions loose_options = ik.options();
+    loose_options.tolerance = detail::kEarlyTolerance;
+    loose.emplace(model, loose_options);
+    data.emplace(model);
+  }
+  const double scale = tracer::arm_scale(model);
   Random rng(Random::derive(options.seed, 0x1f));
   int k = 0;
   for (; k < options.ik_starts && !stop_requested(options.trace.stop); ++k) {
-    Eigen::Matrix<double, N, 1> q =
+    const Eigen::Matrix<double, N, 1> start_q =
         tracer.limits().template random_configuration<N>(rng, model.dof());
+    Eigen::Matrix<double, N, 1> q = start_q;
+    if (options.reject_early) {
+      // No convergence to the loose tolerance: none to the full one either.
+      if (!loose->solve(x_d, q).converged() ||
+          detail::on_traced_early(tracer, model, *data, x_d, q, scale))
+        continue;
+      q = start_q;  // the full solve from the start, as without the early test
+    }
     if (ik.solve(x_d, q).converged()) tracer.trace_manifold(q);
   }
   TraceResult result = tracer.result();
