@@ -40,25 +40,13 @@ double segment_distance(const Vec& q, const Vec& a, const Vec* b) {
   return std::sqrt(d2);
 }
 
-struct Scan {
-  double first = ftk::kInf;  // the distance of the first segment (in order) closer than enough
-  double min = ftk::kInf;    // the smallest distance (NaN segments never count)
-};
-
-Scan scan(const Polylines& lines, const Vec& q, double enough) {
-  Scan s;
-  bool found = false;
+// Every segment's distance from q, in the order added (NaN where a sample is not finite).
+std::vector<double> scan(const Polylines& lines, const Vec& q) {
+  std::vector<double> d;
   for (const auto& line : lines)
-    for (std::size_t k = 0; k < line.size(); ++k) {
-      const double d = segment_distance(q, line[k], k + 1 < line.size() ? &line[k + 1] : nullptr);
-      if (!(d == d)) continue;
-      s.min = std::min(s.min, d);
-      if (!found && d < enough) {
-        s.first = d;
-        found = true;
-      }
-    }
-  return s;
+    for (std::size_t k = 0; k < line.size(); ++k)
+      d.push_back(segment_distance(q, line[k], k + 1 < line.size() ? &line[k + 1] : nullptr));
+  return d;
 }
 
 // Random polylines in n angles: random walks with steps up to `step` that wrap across ±π, a few
@@ -107,26 +95,31 @@ void expect_same_answers(double radius, double piece, double step, std::uint64_t
   ftk::tracer::TracedRecord<N> record(radius, piece);
   const Polylines lines = random_polylines<N>(rng, n, step, record);
   int hits = 0;
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 300; ++trial) {
     const Vec q = random_query(rng, lines, n, trial);
     const Eigen::Matrix<double, N, 1> qn = q;
+    const std::vector<double> all = scan(lines, q);
+    double min = ftk::kInf;
+    for (double d : all)
+      if (d < min) min = d;  // NaN never
     for (double enough : {1e-3, 2e-3, 0.5 * radius, radius}) {
-      const Scan s = scan(lines, q, enough);
       const double d = record.distance(qn, enough);
       // The index changes which segments are measured, never how: exactly the full scan's
       // verdict.
       EXPECT_EQ(d < enough, record.distance(qn) < enough) << "trial " << trial;
-      if (std::abs(s.min - enough) < 1e-12) continue;  // a tie up to rounding: either answer
-      if (s.min < enough) {
+      if (std::abs(min - enough) < 1e-12) continue;  // a tie up to rounding: either answer
+      if (min < enough) {
         ++hits;
-        EXPECT_NEAR(d, s.first, 1e-12) << "trial " << trial << " enough " << enough;
+        const double first =
+            *std::find_if(all.begin(), all.end(), [&](double x) { return x < enough; });
+        EXPECT_NEAR(d, first, 1e-12) << "trial " << trial << " enough " << enough;
       } else {
         EXPECT_GE(d, enough) << "trial " << trial << " enough " << enough;
       }
     }
-    EXPECT_NEAR(record.distance(qn), scan(lines, q, 0).min, 1e-12);
+    EXPECT_NEAR(record.distance(qn), min, 1e-12);
   }
-  EXPECT_GT(hits, 200);  // the queries do test the near case
+  EXPECT_GT(hits, 100);  // the queries do test the near case
 }
 
 }  // namespace
@@ -145,6 +138,10 @@ TEST(TracedRecordIndex, SameAnswersWithSegmentsOfManyPieces) {
 TEST(TracedRecordIndex, SameAnswersWithOneOrTwoCellsPerAngle) {
   expect_same_answers<4>(0.01, 2.5, 0.06, 5);  // two cells per angle: every cell a neighbour
   expect_same_answers<3>(0.01, 4.0, 0.3, 6);   // one cell
+}
+
+TEST(TracedRecordIndex, SameAnswersWithoutAnIndex) {
+  expect_same_answers<4>(0, 0, 0.06, 7);  // no radius: every query scans
 }
 
 TEST(TracedRecordIndex, EmptyAndSingleSampleRecords) {

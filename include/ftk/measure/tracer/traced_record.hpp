@@ -64,10 +64,11 @@ class TracedRecord {
       ab_.resize(q.size());
     }
     // Samples before the first branch belong to no polyline (the scan never reaches them).
-    if (branch_first_.empty() || cells_ == 0) return;
-    dims_ = std::min<int>(static_cast<int>(q.size()), 3);
+    if (branch_first_.empty()) return;
     const bool first = k == branch_first_.back();
     if (!first) continues_[k - 1] = true;  // the previous sample's point becomes a segment
+    if (cells_ == 0) return;
+    dims_ = std::min<int>(static_cast<int>(q.size()), 3);
     if (!q.allFinite()) {
       unfiled_.push_back(k);
       return;  // and the segment to q is never closer than anything
