@@ -44,7 +44,8 @@ class TracedRecord {
   }
 
   void clear() {
-    points_.clear();
+    coords_.clear();
+    count_ = 0;
     branch_first_.clear();
     continues_.clear();
     entries_.clear();
@@ -53,11 +54,12 @@ class TracedRecord {
   }
 
   /// Starts a new polyline; the samples added next belong to it.
-  void begin_branch() { branch_first_.push_back(points_.size()); }
+  void begin_branch() { branch_first_.push_back(count_); }
 
   void add(const JointVector& q) {
-    const std::size_t k = points_.size();
-    points_.push_back(q);
+    const std::size_t k = count_++;
+    n_ = static_cast<int>(q.size());
+    coords_.insert(coords_.end(), q.data(), q.data() + n_);
     continues_.push_back(false);
     if (pa_.size() != q.size()) {  // sized once, so that queries do not allocate
       pa_.resize(q.size());
@@ -74,9 +76,9 @@ class TracedRecord {
       return;  // and the segment to q is never closer than anything
     }
     file(k, cell_of(q.data()));
-    if (first || !points_[k - 1].allFinite()) return;  // no segment to q, or one unfiled already
+    if (first || !point(k - 1).allFinite()) return;  // no segment to q, or one unfiled already
     // The segment to q: file its further pieces.
-    const double* a = points_[k - 1].data();
+    const double* a = coords_.data() + (k - 1) * n_;
     double ab[3], length2 = 0;
     for (int i = 0; i < static_cast<int>(q.size()); ++i) {
       const double d = wrap_angle(q[i] - a[i]);
@@ -98,7 +100,7 @@ class TracedRecord {
     }
   }
 
-  std::size_t samples() const { return points_.size(); }
+  std::size_t samples() const { return count_; }
   std::size_t branches() const { return branch_first_.size(); }
 
   /// Distance (on the torus) from q to the polylines, each segment measured from its first
@@ -111,7 +113,7 @@ class TracedRecord {
     if (enough > 0 && enough <= radius_ && dims_ > 0 && q.allFinite()) return indexed(q, enough);
     double best = kInf;
     for (std::size_t b = 0; b < branch_first_.size(); ++b) {
-      const std::size_t end = b + 1 < branch_first_.size() ? branch_first_[b + 1] : points_.size();
+      const std::size_t end = b + 1 < branch_first_.size() ? branch_first_[b + 1] : count_;
       for (std::size_t k = branch_first_[b]; k < end; ++k) {
         best = std::min(best, element_distance(q, k));
         if (best < enough) return best;
@@ -130,20 +132,25 @@ class TracedRecord {
     std::ptrdiff_t next;  // the next entry of the same hash bucket, or -1
   };
 
+  // Sample k (flat storage: adding a sample allocates only as the vector grows).
+  Eigen::Map<const JointVector> point(std::size_t k) const {
+    return Eigen::Map<const JointVector>(coords_.data() + k * n_, n_);
+  }
+
   // The distance from q to sample k: to its segment when the branch goes on, else to the point.
   // The same expressions as wrapped() and distance_to_segment(), in scratch vectors.
   double element_distance(const JointVector& q, std::size_t k) const {
-    const JointVector& a = points_[k];
+    const Eigen::Map<const JointVector> a = point(k);
     pa_ = q - a;
     for (int i = 0; i < pa_.size(); ++i) pa_[i] = wrap_angle(pa_[i]);
     if (!continues_[k]) return pa_.norm();
-    ab_ = points_[k + 1] - a;
+    ab_ = point(k + 1) - a;
     for (int i = 0; i < ab_.size(); ++i) ab_[i] = wrap_angle(ab_[i]);
     return distance_to_segment<N>(pa_, ab_);
   }
 
   double indexed(const JointVector& q, double enough) const {
-    std::size_t first = points_.size();  // the first element closer than enough
+    std::size_t first = count_;  // the first element closer than enough
     double found = kInf, nearest = kInf;
     const auto look = [&](std::size_t k) {
       if (k >= first) return;
@@ -181,7 +188,7 @@ class TracedRecord {
               if (entries_[e].cell == key) look(entries_[e].element);
           }
     }
-    return first < points_.size() ? found : nearest;
+    return first < count_ ? found : nearest;
   }
 
   std::uint64_t coordinate(double angle) const {
@@ -215,7 +222,9 @@ class TracedRecord {
     head = static_cast<std::ptrdiff_t>(e);
   }
 
-  std::vector<JointVector> points_;        // every traced sample, branch after branch
+  std::vector<double> coords_;  // every traced sample, branch after branch, n_ angles each
+  std::size_t count_ = 0;
+  int n_ = 0;
   std::vector<std::size_t> branch_first_;  // index of each branch's first sample
   std::vector<bool> continues_;            // per sample: its branch goes on to the next one
   double radius_ = 0, piece_ = 0, side_ = 0;
