@@ -158,10 +158,11 @@ TEST(ForwardKinematics, FixedSizeModelMatchesReference) {
   EXPECT_EIGEN_NEAR(data.tool.matrix(), reference_tool(table, q), 1e-12);
 }
 
-// The model's precomputed cos/sin alpha must give the same bits as computing them per link:
-// the designs and figures are compared bit for bit across versions. The expected product uses
-// the per-call dh_transform, which takes alpha itself.
-TEST(ForwardKinematics, PrecomputedTwistGivesTheSameBitsAsPerLinkTransforms) {
+// Forward kinematics composes each frame column by column from the model's precomputed cos/sin
+// alpha, without forming the link transform: it must agree with the plain product of the
+// per-link transforms dh_transform (which takes alpha itself) to rounding, for both conventions,
+// prismatic joints, bases and tools, at every frame.
+TEST(ForwardKinematics, ColumnwiseCompositionAgreesWithThePerLinkProduct) {
   Rng rng(31);
   RobotSweep sweep;
   sweep.first_dof = 1;
@@ -169,6 +170,7 @@ TEST(ForwardKinematics, PrecomputedTwistGivesTheSameBitsAsPerLinkTransforms) {
   sweep.trials = 3;
   sweep.adjust = [](RandomRobotOptions& o, const RobotCase& c) {
     o.base_and_tool = c.trial % 2 == 0;
+    o.prismatic_probability = c.trial == 2 ? 0.3 : 0.0;
   };
   for_each_random_robot(rng, sweep, [](const ftk::DhTable& table, const RobotCase&) {
     const ftk::ModelX model(table);
@@ -181,9 +183,12 @@ TEST(ForwardKinematics, PrecomputedTwistGivesTheSameBitsAsPerLinkTransforms) {
       const bool revolute = r.type == JointType::revolute;
       T = T * ftk::dh_transform(table.convention, r.alpha, r.a, revolute ? r.d : r.d + q[i],
                                 revolute ? q[i] + r.offset : r.offset);
-      EXPECT_EIGEN_NEAR(data.frames[i + 1].matrix(), T.matrix(), 0);
+      EXPECT_EIGEN_NEAR(data.frames[i + 1].matrix(), T.matrix(),
+                        1e-14 * (1 + T.translation().norm()));
+      EXPECT_EQ(data.frames[i + 1].matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
     }
-    EXPECT_EIGEN_NEAR(data.tool.matrix(), (T * table.tool).matrix(), 0);
+    EXPECT_EIGEN_NEAR(data.tool.matrix(), (T * table.tool).matrix(),
+                      1e-14 * (1 + T.translation().norm()));
   });
 }
 

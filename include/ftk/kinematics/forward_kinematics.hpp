@@ -57,14 +57,40 @@ void forward_kinematics(const Model<N, Scalar>& model, Data<N, Scalar>& data,
   eigen_assert(q.size() == model.dof());
   const int n = model.dof();
   const bool standard = model.convention() == Convention::standard;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using std::cos;
+  using std::sin;
   data.frames[0] = model.base();
   for (int i = 0; i < n; ++i) {
     const bool revolute = model.type(i) == JointType::revolute;
     const Scalar theta = revolute ? Scalar(q[i]) + model.offset()[i] : model.offset()[i];
     const Scalar d = revolute ? model.d()[i] : model.d()[i] + Scalar(q[i]);
-    data.frames[i + 1] =
-        data.frames[i] * dh_transform_cs(model.convention(), model.cos_alpha()[i],
-                                         model.sin_alpha()[i], model.a()[i], d, theta);
+    const Scalar ct = cos(theta), st = sin(theta);
+    const Scalar ca = model.cos_alpha()[i], sa = model.sin_alpha()[i], a = model.a()[i];
+    // frames[i] · T_i column by column, without forming T_i (dh_transform_cs is its matrix):
+    // the rotations about z (θ) and x (α) mix two columns each, the offsets move the origin along
+    // the new x and z axes.
+    const auto R = data.frames[i].linear();
+    const Vector3 p = data.frames[i].translation();
+    auto R1 = data.frames[i + 1].linear();
+    auto p1 = data.frames[i + 1].translation();
+    if (standard) {  // Rz(θ) Tz(d) Tx(a) Rx(α)
+      const Vector3 x = ct * R.col(0) + st * R.col(1);
+      const Vector3 y = ct * R.col(1) - st * R.col(0);
+      const Vector3 z = R.col(2);
+      R1.col(0) = x;
+      R1.col(1) = ca * y + sa * z;
+      R1.col(2) = ca * z - sa * y;
+      p1 = p + a * x + d * z;
+    } else {  // Rx(α) Tx(a) Rz(θ) Tz(d)
+      const Vector3 x = R.col(0);
+      const Vector3 y = ca * R.col(1) + sa * R.col(2);
+      const Vector3 z = ca * R.col(2) - sa * R.col(1);
+      R1.col(0) = ct * x + st * y;
+      R1.col(1) = ct * y - st * x;
+      R1.col(2) = z;
+      p1 = p + a * x + d * z;
+    }
     const auto& joint_frame = standard ? data.frames[i] : data.frames[i + 1];
     data.axes.col(i) = joint_frame.linear().col(2);
     data.origins.col(i) = joint_frame.translation();
