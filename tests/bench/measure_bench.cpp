@@ -1,12 +1,15 @@
 // One full locked-joint measure of each baseline location (default options: 1° grid, seed
-// search for the other manifolds, boundaries bisected to 1e-4 rad), and the eq. 7 estimate of
-// the 8-joint arm. Each runs 5 repetitions and reports mean and median.
+// search for the other manifolds, boundaries bisected to 1e-4 rad), the eq. 7 estimate of the
+// 8-joint arm, and what `ftk_analyze --dh data/baselines/X.csv` computes (ftk::analyze with its
+// default options: at redundancy ≥ 2 the union of the locked-joint and eq. 7 measures). Each runs
+// 5 repetitions and reports mean and median.
 // DoNotOptimize takes the const result: benchmark 1.7.1's non-const overload ("+m,r") lets GCC
 // hand a double through a general register and corrupts it.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "ftk/analyze.hpp"
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/measure/eq7.hpp"
@@ -57,6 +60,18 @@ void eq7(benchmark::State& state, const char* file) {
   state.counters["size"] = size;
 }
 
+void analyze(benchmark::State& state, const char* file) {
+  const ftk::DhTable table = ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/" + file);
+  double size = 0;
+  for (auto _ : state) {
+    const ftk::AnalyzeResult r = ftk::analyze(table);
+    size = r.size ? r.size->size : -1;
+    const double observed = size;  // DoNotOptimize on a non-const double misbehaves in 1.7.1
+    benchmark::DoNotOptimize(observed);
+  }
+  state.counters["size"] = size;
+}
+
 void configure(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 }
@@ -68,6 +83,13 @@ void BM_LockedJoint_Pa10(benchmark::State& s) { locked_joint<ftk::Task::pose, 7>
 void BM_LockedJoint_8dof(benchmark::State& s) { locked_joint<ftk::Task::pose, 8>(s, "8dof.csv"); }
 void BM_Eq7_8dof(benchmark::State& s) { eq7<ftk::Task::pose, 8>(s, "8dof.csv"); }
 
+void BM_Analyze_4dof(benchmark::State& s) { analyze(s, "4dof.csv"); }
+void BM_Analyze_Pa10(benchmark::State& s) { analyze(s, "pa10.csv"); }
+void BM_Analyze_8dof(benchmark::State& s) { analyze(s, "8dof.csv"); }
+
+BENCHMARK(BM_Analyze_4dof)->Apply(configure);
+BENCHMARK(BM_Analyze_Pa10)->Apply(configure);
+BENCHMARK(BM_Analyze_8dof)->Apply(configure);
 BENCHMARK(BM_LockedJoint_4dof)->Apply(configure);
 BENCHMARK(BM_LockedJoint_Pa10)->Apply(configure);
 BENCHMARK(BM_LockedJoint_8dof)->Apply(configure);

@@ -1,30 +1,14 @@
 // JacobianSvd (jacobian_svd.hpp): null space, projector, damped least squares, condition
 // number, the PA-10's rank-2 singularity, and that the kinematics and SVD never allocate for
-// fixed sizes.
-//
-// Allocation checks: every heap allocation is counted twice over. Eigen's own allocations go
-// through its EIGEN_RUNTIME_NO_MALLOC hook, whose eigen_assert is redefined here to count
-// (the default is a plain assert, compiled out under NDEBUG, so it could never fail in a
-// release build); everything else (std::vector, std::string, …) goes through the replaced
-// global operator new below.
-#include <atomic>
-#include <cstdio>
-#include <cstdlib>
-#include <new>
+// fixed sizes. JacobianGram (jacobian_gram.hpp), the SVD-free path of well-conditioned points:
+// the same σ, steps, null vectors and singular vectors as the SVD, its criterion against the
+// closed-form singular values of the planar two-link arm, and that it never allocates.
+// Allocations are counted by support/count_allocations.hpp, which must come first.
+// clang-format off
+#include "support/count_allocations.hpp"
+// clang-format on
 
-namespace ftk_test {
-inline std::atomic<long> eigen_assert_failures{0};
-inline std::atomic<long> new_calls{0};
-inline std::atomic<bool> counting{false};
-inline void eigen_assert_failed(const char* expr, const char* file, int line) {
-  ++eigen_assert_failures;
-  std::fprintf(stderr, "%s:%d: eigen_assert(%s) failed\n", file, line, expr);
-}
-}  // namespace ftk_test
-
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) \
-  ((x) ? static_cast<void>(0) : ::ftk_test::eigen_assert_failed(#x, __FILE__, __LINE__))
+#include "ftk/kinematics/jacobian_svd.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,90 +23,16 @@ inline void eigen_assert_failed(const char* expr, const char* file, int line) {
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/jacobian_derivatives.hpp"
-#include "ftk/kinematics/jacobian_svd.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "support/eigen_near.hpp"
 #include "support/random_robot.hpp"
 #include "support/reference_kinematics.hpp"
 #include "support/robot_sweep.hpp"
 #include "support/sample_arms.hpp"
 
-// ---- counting global operator new ------------------------------------------------------------
-
-namespace ftk_test {
-void* counted_alloc(std::size_t size) {
-  if (counting) ++new_calls;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* counted_aligned_alloc(std::size_t size, std::align_val_t al) {
-  if (counting) ++new_calls;
-  const std::size_t a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace ftk_test
-
-void* operator new(std::size_t size) { return ftk_test::counted_alloc(size); }
-void* operator new[](std::size_t size) { return ftk_test::counted_alloc(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return ftk_test::counted_alloc(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return ftk_test::counted_alloc(size);
-  } catch (...) {
-    return nullptr;
-  }
-}
-void* operator new(std::size_t size, std::align_val_t al) {
-  return ftk_test::counted_aligned_alloc(size, al);
-}
-void* operator new[](std::size_t size, std::align_val_t al) {
-  return ftk_test::counted_aligned_alloc(size, al);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 namespace ftk_test {
 
 using ftk::Task;
-
-/// Counts heap allocations between construction and stop(); no gtest macro may run inside.
-/// (The counters are named in full: new_calls() here is the count of one watch.)
-class AllocationWatch {
- public:
-  AllocationWatch() {
-    eigen0_ = ftk_test::eigen_assert_failures;
-    new0_ = ftk_test::new_calls;
-    ftk_test::counting = true;
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  ~AllocationWatch() { stop(); }
-  void stop() {
-    if (stopped_) return;
-    Eigen::internal::set_is_malloc_allowed(true);
-    ftk_test::counting = false;
-    eigen_ = ftk_test::eigen_assert_failures - eigen0_;
-    new_ = ftk_test::new_calls - new0_;
-    stopped_ = true;
-  }
-  long eigen_allocations() const { return eigen_; }
-  long new_calls() const { return new_; }
-
- private:
-  long eigen0_ = 0, new0_ = 0, eigen_ = 0, new_ = 0;
-  bool stopped_ = false;
-};
 
 template <Task T>
 Eigen::MatrixXd task_rows(const Eigen::MatrixXd& J) {
@@ -148,6 +58,131 @@ struct GenericRobot {
   ftk::JacobianSvd<T> svd;
   Eigen::MatrixXd J;
 };
+
+// ---- JacobianGram: the SVD-free path --------------------------------------------------------
+
+template <Task T>
+void check_gram_against_svd(int n, std::uint64_t seed) {
+  constexpr int m = ftk::TaskTraits<T>::m;
+  Rng rng(seed);
+  for (int trial = 0; trial < 5; ++trial) {
+    SCOPED_TRACE(std::string(ftk::to_string(T)) + ", n = " + std::to_string(n) + ", trial " +
+                 std::to_string(trial));
+    GenericRobot<T> robot(rng, n);
+    ftk::JacobianGram<T> gram(n, true);
+    gram.compute(robot.data);
+    const auto& sigma = robot.svd.sigma();
+    ASSERT_TRUE(gram.well_conditioned(1e-3)) << "a generic random arm: pick another seed";
+    for (int j = 0; j < m; ++j) EXPECT_NEAR(gram.sigma(j), sigma[j], 1e-12 * sigma[0]) << j;
+    EXPECT_NEAR(gram.condition_number(), robot.svd.condition_number(),
+                1e-11 * robot.svd.condition_number());
+    // The damped step, with nothing and with one joint locked.
+    Eigen::VectorXd e(m);
+    for (int i = 0; i < m; ++i) e[i] = uniform(rng, -1, 1);
+    for (const double mu : {1e-3 * sigma[0], 0.3 * sigma[0]}) {
+      Eigen::VectorXd by_gram(n), by_svd(n);
+      ASSERT_TRUE(gram.dls_solve(e, mu, by_gram));
+      robot.svd.dls_solve(e, mu, by_svd);
+      EXPECT_EIGEN_NEAR(by_gram, by_svd, 1e-11 * by_svd.norm());
+    }
+    Eigen::Matrix<bool, Eigen::Dynamic, 1> locked =
+        Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(n, false);
+    locked[trial % n] = true;
+    ftk::JacobianSvd<T> svd_locked(n);
+    svd_locked.compute(robot.data, locked);
+    ftk::JacobianGram<T> gram_locked(n);
+    gram_locked.compute(robot.data, locked);
+    Eigen::VectorXd by_gram(n), by_svd(n);
+    ASSERT_TRUE(gram_locked.dls_solve(e, 1e-2 * sigma[0], by_gram));
+    svd_locked.dls_solve(e, 1e-2 * sigma[0], by_svd);
+    EXPECT_EQ(by_gram[trial % n], 0.0);  // a locked joint does not move at all
+    EXPECT_EIGEN_NEAR(by_gram, by_svd, 1e-11 * by_svd.norm());
+    // The smallest singular value's vectors, up to a common sign.
+    Eigen::Matrix<double, m, 1> u;
+    Eigen::VectorXd v(n);
+    gram.sigma_min_vectors(u, v);
+    EXPECT_NEAR(u.dot(robot.J * v), sigma[m - 1], 1e-12 * sigma[0]);
+    const double sign = u.dot(robot.svd.U().col(m - 1)) < 0 ? -1.0 : 1.0;
+    EXPECT_EIGEN_NEAR(u, sign * robot.svd.U().col(m - 1), 1e-10);
+    EXPECT_EIGEN_NEAR(v, sign * robot.svd.V().col(m - 1), 1e-10);
+    // Redundancy 1: the projection of a vector onto the null space is ± the SVD's null vector.
+    if (n == m + 1) {
+      Eigen::VectorXd t = robot.svd.null_vector(0) + 0.3 * Eigen::VectorXd::Ones(n);
+      t.normalize();
+      Eigen::VectorXd p(n);
+      ASSERT_TRUE(gram.project_null(t, p));
+      EXPECT_GT(p.dot(t), 0);
+      p.normalize();
+      const Eigen::VectorXd v0 = robot.svd.null_vector(0);
+      EXPECT_EIGEN_NEAR(p, (v0.dot(t) < 0 ? -1.0 : 1.0) * v0, 1e-12);
+    }
+  }
+}
+
+TEST(JacobianGram, MatchesTheSvdForEveryTask) {
+  check_gram_against_svd<Task::pose>(7, 90);
+  check_gram_against_svd<Task::pose>(8, 91);
+  check_gram_against_svd<Task::position>(4, 92);
+  check_gram_against_svd<Task::position>(6, 93);
+  check_gram_against_svd<Task::orientation>(4, 94);
+  check_gram_against_svd<Task::planar>(3, 95);
+}
+
+// The planar two-link arm with unit links at θ = (0, δ): σ_1² + σ_2² = tr(J Jᵀ) = 3 + 2 cos δ and
+// σ_1 σ_2 = |det J| = |sin δ|, so its singular values are known in closed form at every distance
+// from the stretched-out singularity. well_conditioned() must agree with them on both sides of
+// its threshold, with and without damping, and σ from J Jᵀ must be exact where it says so.
+TEST(JacobianGram, CriterionAgreesWithTheClosedFormOfThePlanarTwoLink) {
+  const ftk::DhTable table = planar_two_link(1, 1);
+  const ftk::ModelX model(table);
+  ftk::DataX data(model);
+  ftk::JacobianGram<Task::planar> gram(2);
+  int checked = 0;
+  for (double delta = 1e-7; delta < 3; delta *= 1.37) {
+    Eigen::VectorXd q(2);
+    q << 0.0, delta;
+    ftk::compute_kinematics(model, data, q);
+    gram.compute(data);
+    const double S = 3 + 2 * std::cos(delta), P = std::abs(std::sin(delta));
+    const double l2 = 2 * P * P / (S + std::sqrt(S * S - 4 * P * P));  // σ_2², without cancellation
+    const double l1 = S - l2;
+    for (const double min_ratio : {1e-3, 1e-2}) {
+      for (const double mu : {0.0, 1e-4, 3e-3}) {
+        const double ratio2 = (l2 + mu * mu) / (l1 + mu * mu);
+        const double margin = std::abs(ratio2 / (min_ratio * min_ratio) - 1);
+        if (margin < 1e-6) continue;  // too close to the threshold to tell by rounding
+        EXPECT_EQ(gram.well_conditioned(min_ratio, mu), ratio2 >= min_ratio * min_ratio)
+            << "delta " << delta << ", ratio " << std::sqrt(ratio2) << ", mu " << mu;
+        ++checked;
+      }
+      // The bounds never contradict the closed form, and decide wherever the ratio is further
+      // than a factor m² = 4 from the threshold.
+      {
+        const double r2 = min_ratio * min_ratio, ratio2 = l2 / l1;
+        ftk::JacobianGram<Task::planar> bounds(2);
+        bounds.compute_matrix(data);
+        const int side = bounds.compare_ratio_squared(r2);
+        if (side < 0) EXPECT_LT(ratio2, r2) << delta;
+        if (side > 0) EXPECT_GE(ratio2, r2) << delta;
+        if (ratio2 < r2 / 4.01) EXPECT_EQ(side, -1) << delta;
+        if (ratio2 > r2 * 4.01) EXPECT_EQ(side, 1) << delta;
+      }
+      if (gram.well_conditioned(min_ratio)) {
+        EXPECT_NEAR(gram.sigma_max(), std::sqrt(l1), 1e-14 * std::sqrt(l1));
+        EXPECT_NEAR(gram.sigma_min(), std::sqrt(l2), 1e-11 * std::sqrt(l2)) << delta;
+      }
+    }
+  }
+  EXPECT_GT(checked, 200);
+  // Stretched out exactly: σ_2 = 0, never well conditioned without damping.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
+  ftk::compute_kinematics(model, data, q);
+  gram.compute(data);
+  EXPECT_FALSE(gram.well_conditioned(1e-8));
+  EXPECT_TRUE(gram.well_conditioned(1e-3, 0.1));
+  gram.compute_matrix(data);
+  EXPECT_EQ(gram.compare_ratio_squared(1e-20), -1);  // not positive definite: below anything
+}
 
 // ---- null space and projector ----------------------------------------------------------------
 
@@ -361,6 +396,7 @@ void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
   const ftk::Model<N> model(table);
   ftk::Data<N> data(model);
   ftk::JacobianSvd<T, N> svd(n);
+  ftk::JacobianGram<T, N> gram(n, true);
   Eigen::Matrix<double, N, 1> grad(n), out(n);
   Eigen::Matrix<double, 6, N> dJ(6, n);
   Eigen::Matrix<double, N, N> P(n, n);
@@ -392,6 +428,15 @@ void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
     sink += out.sum() + P.trace();
     svd.dls_solve(e, 0.05, out);
     sink += out.sum() + svd.condition_number() + svd.rank_deficiency(1e-9);
+    gram.compute(data);
+    sink += gram.condition_number() + gram.sigma_max() + (gram.well_conditioned(1e-3) ? 1 : 0);
+    if (gram.dls_solve(e, 0.05, out)) sink += out.sum();
+    if (gram.project_null(grad, out)) sink += out.sum();
+    if (n > m && gram.sigma_min() > 0) {
+      Eigen::Matrix<double, m, 1> u;
+      gram.sigma_min_vectors(u, out);
+      sink += u.sum() + out.sum();
+    }
     rest.stop();
     eigen_allocations += watch.eigen_allocations() + rest.eigen_allocations();
     new_calls += watch.new_calls() + rest.new_calls();

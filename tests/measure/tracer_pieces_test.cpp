@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <cmath>
 #include <vector>
 
@@ -202,6 +203,54 @@ TEST(Corrector, PredictorCorrectorStepsAlongTheCurve) {
   EXPECT_EIGEN_NEAR(v, Vec3(1, 0, 0), 1e-10);
   EXPECT_GT(corrector.sigma_ratio(), 0.1);  // regular: the triangle is equilateral
   EXPECT_FALSE(corrector.in_singular_set());
+}
+
+// Along a whole manifold the corrector analyses regular points from J Jᵀ and the others by the
+// SVD (docs/theory.md §2, "Regular points without an SVD"); wherever it does, σ_m/σ_1, the
+// condition number, the slope of σ_m and the tangent must be an independent SVD's, and close to
+// the stretched-out singularity it must have switched to the SVD.
+TEST(Corrector, GramAndSvdAnalysesAgreeFromRegularToNearlySingular) {
+  const ftk::Model<3> model(planar_three_link(1, 0.8, 0.6));
+  Corrector corrector(model, ftk::TraceOptions{});
+  int regular = 0, by_svd = 0;
+  for (int k = 0; k < 60; ++k) {
+    // Targets ever closer to the full reach 2.4, where the arm is stretched out (singular).
+    const double reach = 2.4 - std::pow(10.0, -0.1 * k);
+    corrector.set_target(point_target(reach, 0));
+    Vec3 q(0.05 * (k % 3 - 1), 0.3, -0.2);
+    if (!corrector.correct(q, 0.1)) continue;
+    const Vec3 t = Vec3(1, 0.3, -0.2).normalized();
+    const double slope = corrector.sigma_slope(t);
+    (corrector.regular() ? regular : by_svd) += 1;
+    const bool was_regular = corrector.regular();
+    const double ratio = corrector.sigma_ratio(), cond = corrector.condition();
+    // Independent: the SVD of the task Jacobian at q.
+    ftk::Data<3> data(model);
+    ftk::compute_kinematics(model, data, q);
+    const Eigen::Matrix<double, 2, 3> J = data.J.topRows<2>();
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 2, 3>> svd(
+        J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector2d s = svd.singularValues();
+    EXPECT_NEAR(ratio, s[1] / s[0], 1e-12) << k;
+    EXPECT_NEAR(cond, s[0] / s[1], 1e-10 * s[0] / s[1]) << k;
+    EXPECT_EQ(was_regular, s[1] / s[0] >= Corrector::kGramRatio) << k;
+    // The slope of σ_2 by central differences along t (on the manifold's tangent plane or not,
+    // (2.7) is the directional derivative of σ_2 as a function of θ).
+    const auto sigma2 = [&](const Vec3& p) {
+      ftk::Data<3> d(model);
+      ftk::compute_kinematics(model, d, p);
+      return Eigen::JacobiSVD<Eigen::Matrix<double, 2, 3>>(d.J.topRows<2>()).singularValues()[1];
+    };
+    const double h = 1e-6;
+    EXPECT_NEAR(slope, (sigma2(q + h * t) - sigma2(q - h * t)) / (2 * h), 1e-6) << k;
+    // The tangent: ± the SVD's null vector.
+    const Vec3 null = svd.matrixV().col(2);
+    Vec3 v = null + Vec3(0.1, 0.1, 0.1);
+    corrector.orient_tangent(v);
+    EXPECT_NEAR(std::abs(v.dot(null)), 1.0, 1e-12) << k;
+  }
+  EXPECT_GT(regular, 10);
+  EXPECT_GT(by_svd, 10);
 }
 
 // --- cut_at_limit ----------------------------------------------------------------------------

@@ -1,9 +1,13 @@
 // Inverse kinematics to a task location x_d by damped least squares with adaptive damping
 // (Levenberg–Marquardt): Δθ = J⁺_λ e with e = x_d − f(θ) (task.hpp) and J⁺_λ of
 // docs/theory.md (2.8), λ shrunk after a step that lowers ‖e‖ and grown after one that does
-// not. Joints may be locked: their Jacobian columns are zeroed, so the step never moves them
-// (the locked-joint measure, docs/theory.md §3.4). Convergence is judged on task_distance
-// (position error + ‖R − R_d‖_F, docs/theory.md (2.4)), never on e alone.
+// not. Where J Jᵀ + λ²I is well conditioned (condition ≤ 1/kRegularRatio²) the step is
+// Jᵀ(J Jᵀ + λ²I)⁻¹e by Cholesky (jacobian_gram.hpp), a third of an SVD's cost; closer to a
+// singularity, with little damping, it is the SVD's Σ σ_j/(σ_j² + λ²) v_j u_jᵀ e, the same step
+// in exact arithmetic (docs/theory.md §2, "Regular points without an SVD"). Joints may be locked:
+// their Jacobian columns are zeroed, so the step never moves them (the locked-joint measure,
+// docs/theory.md §3.4). Convergence is judged on task_distance (position error + ‖R − R_d‖_F,
+// docs/theory.md (2.4)), never on e alone.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,6 +16,7 @@
 
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
@@ -41,6 +46,9 @@ template <Task T, int N = Eigen::Dynamic, typename Scalar = double>
 class IkSolver {
  public:
   static constexpr int m = TaskTraits<T>::m;
+  /// √((σ_m² + λ²)/(σ_1² + λ²)) from which the step is taken by Cholesky: there its rounding
+  /// error, ~ε/kRegularRatio² of the step, is below 2e-10 (jacobian_gram.hpp).
+  static constexpr double kRegularRatio = 1e-3;
   using JointVector = Eigen::Matrix<Scalar, N, 1>;
   using LockMask = Eigen::Matrix<bool, N, 1>;
   using Transform = Eigen::Transform<Scalar, 3, Eigen::Isometry>;
@@ -49,6 +57,7 @@ class IkSolver {
       : model_(&model),
         options_(options),
         data_(model),
+        gram_(model.dof()),
         svd_(model.dof()),
         trial_(model.dof()),
         step_(model.dof()),
@@ -60,7 +69,17 @@ class IkSolver {
   /// Moves q (in place) to a solution of f(q) = x_d, keeping the locked joints fixed.
   template <typename DQ>
   IkResult solve(const Transform& x_d, Eigen::MatrixBase<DQ>& q, const LockMask& locked) {
+    return solve(x_d, q, locked, -1.0, [](const auto&) { return false; });
+  }
+
+  /// As solve(x_d, q, locked), asking abandon(q) once, when the task distance first falls to
+  /// abandon_tolerance: true ends the solve there (status stalled, q the iterate). The iterates
+  /// are the plain solve's, so a solve not abandoned ends where the plain one does.
+  template <typename DQ, class Abandon>
+  IkResult solve(const Transform& x_d, Eigen::MatrixBase<DQ>& q, const LockMask& locked,
+                 double abandon_tolerance, Abandon&& abandon) {
     IkResult result;
+    bool asked = false;
     compute_kinematics(*model_, data_, q);
     Eigen::Matrix<Scalar, m, 1> e = task_error<T>(x_d, data_.tool);
     Scalar err = e.norm();
@@ -71,13 +90,26 @@ class IkSolver {
         result.status = std::isfinite(result.distance) ? IkStatus::converged : IkStatus::stalled;
         return result;
       }
+      if (!asked && result.distance <= abandon_tolerance) {
+        asked = true;
+        if (abandon(q)) {
+          result.status = IkStatus::stalled;
+          return result;
+        }
+      }
       result.iterations = it + 1;
-      svd_.compute(data_, locked);
-      const Scalar scale = std::max(svd_.sigma()[0], Scalar(1e-12));
+      gram_.compute(data_, locked);
+      bool svd_done = false;
+      const Scalar scale = std::max(gram_.sigma_max(), Scalar(1e-12));
       bool improved = false;
       // Grow the damping until a step lowers the error (bounded: λ reaches lambda_max).
       while (!improved) {
-        svd_.dls_solve(e, lambda * scale, step_);
+        const Scalar mu = lambda * scale;
+        if (!gram_.well_conditioned(Scalar(kRegularRatio), mu) || !gram_.dls_solve(e, mu, step_)) {
+          if (!svd_done) svd_.compute(data_, locked);
+          svd_done = true;
+          svd_.dls_solve(e, mu, step_);
+        }
         // The zeroed columns leave rounding-level entries in V: a locked joint must not move
         // at all, not even by 1e-17.
         for (int i = 0; i < step_.size(); ++i)
@@ -149,6 +181,7 @@ class IkSolver {
   const Model<N, Scalar>* model_;
   IkOptions options_;
   Data<N, Scalar> data_;
+  JacobianGram<T, N, Scalar> gram_;
   JacobianSvd<T, N, Scalar> svd_;
   JointVector trial_, step_;
   LockMask none_locked_;

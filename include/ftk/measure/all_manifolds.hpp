@@ -8,7 +8,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <vector>
 
 #include "ftk/kinematics/data.hpp"
@@ -26,12 +25,10 @@ struct ManifoldsOptions {
   TraceOptions trace;
   int ik_starts = 32;      ///< random IK starts looking for further manifolds (0: the start's only)
   std::uint64_t seed = 1;  ///< fixes every random choice
-  /// Solve each start to kEarlyTolerance first and drop it there when it already lies on a
-  /// traced manifold; the others are solved again from the start, in full. The same manifolds
-  /// and sizes either way, bit for bit; off by default because IkSolver cannot resume an
-  /// iteration (its damping restarts), so the starts solved again cost more than the
-  /// iterations the dropped ones save (about 2 of their ~30).
-  bool reject_early = false;
+  /// Ask, when a start's IK first reaches kEarlyTolerance, whether it already lies on a traced
+  /// manifold, and drop it there. The solves that go on are the plain ones, so the manifolds
+  /// and sizes are the same either way, bit for bit.
+  bool reject_early = true;
 };
 
 namespace detail {
@@ -82,30 +79,19 @@ TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
   tracer.reset(x_d);
   tracer.trace_manifold(start);
   IkSolver<T, N> ik(model);
-  // The same iteration stopped at kEarlyTolerance: its iterates are the full solve's first ones.
-  std::optional<IkSolver<T, N>> loose;
-  std::optional<Data<N>> data;
-  if (options.reject_early) {
-    IkOptions loose_options = ik.options();
-    loose_options.tolerance = detail::kEarlyTolerance;
-    loose.emplace(model, loose_options);
-    data.emplace(model);
-  }
+  Data<N> data(model);
+  const Eigen::Matrix<bool, N, 1> none = Eigen::Matrix<bool, N, 1>::Constant(model.dof(), false);
   const double scale = tracer::arm_scale(model);
+  const double early = options.reject_early ? detail::kEarlyTolerance : -1.0;
+  const auto on_traced = [&](const auto& q) {
+    return detail::on_traced_early(tracer, model, data, x_d, Eigen::Matrix<double, N, 1>(q), scale);
+  };
   Random rng(Random::derive(options.seed, 0x1f));
   int k = 0;
   for (; k < options.ik_starts && !stop_requested(options.trace.stop); ++k) {
-    const Eigen::Matrix<double, N, 1> start_q =
+    Eigen::Matrix<double, N, 1> q =
         tracer.limits().template random_configuration<N>(rng, model.dof());
-    Eigen::Matrix<double, N, 1> q = start_q;
-    if (options.reject_early) {
-      // No convergence to the loose tolerance: none to the full one either.
-      if (!loose->solve(x_d, q).converged() ||
-          detail::on_traced_early(tracer, model, *data, x_d, q, scale))
-        continue;
-      q = start_q;  // the full solve from the start, as without the early test
-    }
-    if (ik.solve(x_d, q).converged()) tracer.trace_manifold(q);
+    if (ik.solve(x_d, q, none, early, on_traced).converged()) tracer.trace_manifold(q);
   }
   TraceResult result = tracer.result();
   if (k < options.ik_starts) {  // a stop left starts out: manifolds may be missing

@@ -28,6 +28,7 @@
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/ik.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
@@ -102,10 +103,13 @@ class RangeEstimator {
         result_(result),
         n_(model.dof()),
         data_(model),
+        gram_(model.dof()),
         svd_(model.dof()),
         ik_(model),
         limits_(model, options.limits),
         P_(model.dof(), model.dof()),
+        e_(model.dof()),
+        column_(model.dof()),
         lo_(model.dof()),
         hi_(model.dof()) {
     ik_.options().max_iterations = std::max(1, options.correction_iterations);
@@ -127,7 +131,8 @@ class RangeEstimator {
   /// True if J at q has full rank m (σ_m > tol·σ_1).
   bool regular(const JointVector& q, double tol) {
     compute_kinematics(model_, data_, q);
-    svd_.compute(data_);
+    analyse();
+    if (!by_svd_) return true;  // σ_m/σ_1 ≥ kGramRatio > tol
     const int m = svd_.rank_capacity();
     return svd_.sigma()[m - 1] > tol * svd_.sigma()[0];
   }
@@ -162,7 +167,7 @@ class RangeEstimator {
     if (!limits_.inside(start)) return;
     ++result_.starts;
     compute_kinematics(model_, data_, start);
-    svd_.compute(data_);
+    analyse();
     visit(-1, start);
     for (int i = 0; i < n_; ++i)
       for (int sign : {+1, -1}) run(start, i, sign);
@@ -180,14 +185,14 @@ class RangeEstimator {
       if ((result_.interrupted = result_.interrupted || stop_requested(opt_.stop))) break;
       ++result_.steps;
       compute_kinematics(model_, data_, theta);
-      svd_.compute(data_);
+      analyse();
       if (unvisited) visit(i, theta);
       unvisited = false;
-      svd_.null_projector(P_);
-      const double norm = P_.col(i).norm();
+      null_column(i);
+      const double norm = column_.norm();
       if (!(norm > opt_.null_tolerance)) break;  // local extreme of θ_i (or NaN)
       // Predictor along N_J ê_i (unit), then the J⁺ e corrector iterated to the manifold.
-      trial = theta + (sign * gamma / norm) * P_.col(i);
+      trial = theta + (sign * gamma / norm) * column_;
       const IkResult r = ik_.solve(x_d_, trial);
       const double advance = sign * (trial[i] - theta[i]);
       const double moved = (trial - theta).norm();
@@ -206,7 +211,7 @@ class RangeEstimator {
     }
     if (unvisited) {
       compute_kinematics(model_, data_, theta);
-      svd_.compute(data_);
+      analyse();
       visit(i, theta);
     }
     // The path is continuous, so joint j covered the unwrapped interval [lo_j, hi_j].
@@ -214,10 +219,34 @@ class RangeEstimator {
       if (opt_.all_joints || j == i) result_.sets[j].add_interval(lo_[j], hi_[j]);
   }
 
-  /// Counts theta, whose kinematics and SVD are the current ones (joint -1: a start).
-  void visit(int joint, const JointVector& theta) {
-    result_.visits.add(joint, theta, svd_.condition_number(), opt_.visits);
+  /// σ at the current kinematics from J Jᵀ where J is well conditioned, else by the SVD
+  /// (docs/theory.md §2, "Regular points without an SVD").
+  void analyse() {
+    gram_.compute(data_);
+    by_svd_ = !gram_.well_conditioned(kGramRatio);
+    if (by_svd_) svd_.compute(data_);
   }
+
+  /// column_ = N_J ê_i, column i of the null-space projector, at the point analysed: at a
+  /// well-conditioned point ê_i − Jᵀ(J Jᵀ)⁻¹ J ê_i.
+  void null_column(int i) {
+    e_.setZero();
+    e_[i] = 1;
+    if (!by_svd_ && gram_.project_null(e_, column_)) return;
+    if (!by_svd_) svd_.compute(data_);
+    by_svd_ = true;
+    svd_.null_projector(P_);
+    column_ = P_.col(i);
+  }
+
+  /// Counts theta, whose kinematics are the current ones and analysed (joint -1: a start).
+  void visit(int joint, const JointVector& theta) {
+    const double cond = by_svd_ ? svd_.condition_number() : gram_.condition_number();
+    result_.visits.add(joint, theta, cond, opt_.visits);
+  }
+
+  /// σ_m/σ_1 from which a point is analysed from J Jᵀ: σ exact to ~ε·κ² ≤ 2e-12 relative.
+  static constexpr double kGramRatio = 1e-2;
 
   const Model<N>& model_;
   Eigen::Isometry3d x_d_;
@@ -225,11 +254,13 @@ class RangeEstimator {
   Eq7Result& result_;
   int n_;
   Data<N> data_;
+  JacobianGram<T, N> gram_;
   JacobianSvd<T, N> svd_;
+  bool by_svd_ = false;  // the point analysed is not well conditioned: svd_ holds it
   IkSolver<T, N> ik_;
   JointLimits limits_;
   Projector P_;
-  JointVector lo_, hi_;
+  JointVector e_, column_, lo_, hi_;
 };
 
 }  // namespace detail
