@@ -144,6 +144,44 @@ TEST(CoordinateAscent, FourJointBaselineReachesTheOptimum) {
   EXPECT_NEAR(again.size, r.size, 1e-6);
 }
 
+// With DesignOptions::pattern_move off the ascent is the source's Algorithm 1 exactly: the
+// figures are those of the code before the pattern move existed (ftk_design 919ab1e, --seed 1
+// --ik-starts 8 --snap 0 on this baseline: 147 evaluations, size 25.12536427393438, a_2 =
+// 0.46780415999999997 m).
+TEST(CoordinateAscent, WithoutThePatternMoveItIsTheSourcesAlgorithm) {
+  const ftk::DhTable t = baseline("4dof.csv");
+  ftk::design::DesignOptions o = quick_options();
+  o.pattern_move = false;
+  const ftk::design::DesignResult r =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  EXPECT_EQ(r.status, ftk::design::DesignStatus::optimal);
+  EXPECT_EQ(r.evaluations, 147);
+  EXPECT_DOUBLE_EQ(r.size, 25.12536427393438);
+  EXPECT_DOUBLE_EQ(r.table.rows[1].a, 0.46780415999999997);
+}
+
+// The pattern move spends evaluations from the same budget as the sweeps: no run goes past
+// max_evaluations or its time limit, whichever move the budget ends in.
+TEST(CoordinateAscent, ThePatternMoveKeepsTheEvaluationBudget) {
+  const ftk::DhTable t = baseline("4dof.csv");
+  ftk::design::DesignOptions o = quick_options();
+  o.measure.manifolds.ik_starts = 0;
+  for (const long budget : {5L, 17L, 29L, 41L}) {
+    o.max_evaluations = budget;
+    o.pattern_move = true;
+    const auto with =
+        ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+    EXPECT_LE(with.evaluations, budget);
+    EXPECT_EQ(with.status, ftk::design::DesignStatus::budget);
+  }
+  o.time_limit = 1e-9;  // out of time after the baseline's measure
+  o.max_evaluations = 3000;
+  const auto timed =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  EXPECT_EQ(timed.evaluations, 1);
+  EXPECT_EQ(timed.status, ftk::design::DesignStatus::budget);
+}
+
 // With joint limits the optimum is the sum of the limit widths, not n·2π: the 4-joint
 // baseline with joint 1 in [-150°, 150°] and joint 4 in [-120°, 160°] (widths 300° + 280° + two
 // full circles). The designer reaches that optimum, no range exceeds its joint's width, and

@@ -6,6 +6,15 @@
 // best design so far again from new random configurations. The run stops at the optimum
 // (within a tolerance; see best_design.hpp) or at a sweep, evaluation or time budget, or when
 // asked to.
+//
+// ftk's addition (DesignOptions::pattern_move, on by default; off gives the source's algorithm
+// exactly): a pattern move in the manner of Hooke and Jeeves. One-at-a-time steps crawl where
+// the optimum wants several entries to change together (many zero lengths made non-zero at
+// once): each sweep gains a little on every entry and the next sweep must find the same
+// direction again. So after a sweep that gained, the sweep's whole change d = p_after −
+// p_before is taken again as one move from where the sweep ended, and the move is repeated
+// with d doubled while it gains; the first move that does not gain is undone. The sweep stays
+// the core: the pattern move only extrapolates what a sweep found, under the same budgets.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +28,7 @@
 #include "ftk/design/types.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/task.hpp"
+#include "ftk/math.hpp"
 
 namespace ftk::design {
 
@@ -44,10 +54,12 @@ class CoordinateAscent {
     int failed = 0;
     for (int sweep = 0; !a.stop && sweep < options_.max_sweeps; ++sweep) {
       sweeps = sweep + 1;
+      const Eigen::VectorXd before = a.p;
       const bool gained = this->sweep(a);
       if (a.stop) break;
       if (gained) {
         failed = 0;
+        if (options_.pattern_move) pattern_move(a, a.p - before);
         continue;
       }
       if (++failed >= options_.max_failed_sweeps) {
@@ -65,6 +77,7 @@ class CoordinateAscent {
  private:
   using Current = Evaluation<N>;
   static constexpr std::uint64_t kSalt = 0xA1;  ///< of the random start configurations
+  static constexpr double kPatternGrowth = 2;   ///< of the step of a pattern move that gained
 
   /// The state of one run.
   struct Ascent {
@@ -74,6 +87,12 @@ class CoordinateAscent {
     Current cur;             ///< its evaluation
     Eigen::VectorXd best_p;  ///< the best design so far
     double beta = 0;
+    JointVector seen_q;  ///< where the last evaluation that reached a singularity stood
+    bool seen = false;
+    void saw(const JointVector& q) {
+      seen_q = q;
+      seen = true;
+    }
     bool stop = false;  ///< at the optimum, out of budget or interrupted
     DesignStatus status = DesignStatus::budget;
   };
@@ -111,8 +130,38 @@ class CoordinateAscent {
       space_.clamp(trial);
       if (trial[i] == a.p[i]) break;  // at a bound
       Current next;
-      if (!a.run.evaluate(trial, a.cur.q, next) || next.size <= a.cur.size + options_.min_gain)
-        break;
+      const bool okc = a.run.evaluate(trial, a.cur.q, next);
+      if (okc) a.saw(next.q);
+      if (!okc || next.size <= a.cur.size + options_.min_gain) break;
+      a.p = trial;
+      a.cur = next;
+      moved = true;
+      if (a.run.best().offer(a.cur)) a.best_p = a.cur.p;
+      if ((a.stop = a.run.best().optimal())) break;
+    }
+    return moved;
+  }
+
+  /// ftk's pattern move after a sweep that gained (see the top of this file): d = the sweep's
+  /// change of p; from its end p, p + d, then steps of 2d, 4d, ... while the size grows; the
+  /// first that does not grow is undone. True if it moved. The twists' share of d is wrapped,
+  /// so that a sweep that carried an α across ±π does not extrapolate a full turn.
+  bool pattern_move(Ascent& a, Eigen::VectorXd d) {
+    bool moved = false;
+    for (int i = 2 * space_.dof(); i < space_.size(); ++i) d[i] = wrap_angle(d[i]);
+    for (int k = 0; k < options_.max_steps_per_entry; ++k, d *= kPatternGrowth) {
+      if (out_of_budget(a)) break;
+      Eigen::VectorXd trial = a.p + d;
+      space_.clamp(trial);
+      if (trial == a.p) break;  // at the bounds
+      Current next;
+      // A move of several entries at once can take the arm too far for the drive from the
+      // current configuration; the last one that reached a singularity is tried next.
+      bool ok = a.run.evaluate(trial, a.cur.q, next);
+      if (!ok && a.seen && a.seen_q != a.cur.q && !out_of_budget(a))
+        ok = a.run.evaluate(trial, a.seen_q, next);
+      if (ok) a.saw(next.q);
+      if (!ok || next.size <= a.cur.size + options_.min_gain) break;
       a.p = trial;
       a.cur = next;
       moved = true;

@@ -54,6 +54,10 @@ struct DesignOptions {
   int max_failed_sweeps = 16;    ///< consecutive sweeps without gain before giving up
   int max_steps_per_entry = 50;  ///< repeated steps of one entry within a sweep
   int restart_starts = 4;        ///< random start configurations tried after a failed sweep
+  /// ftk's addition to Algorithm 1 (coordinate_ascent.hpp, docs/theory.md §3.7): after a sweep
+  /// that gained, step along the sweep's whole change of p while that gains. Off: the source's
+  /// Algorithm 1 exactly.
+  bool pattern_move = true;
   std::uint64_t seed = 1;
   bool confirm_locked = true;  ///< r = 1: cross-check an optimal design by the locked measure
   /// > 0: the final design's free a, d [m] and α [deg] are put on multiples of this (decimal)
