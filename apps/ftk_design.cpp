@@ -9,6 +9,8 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -78,7 +80,7 @@ struct Cli {
       "     --urdf, --limits with --no-limits, an output path that is the input file";
   ftk::app::CommonOptions common;
   std::string out_path, out_dir;
-  int backend = 0;  ///< index into backend_choices()
+  int backend = -1;  ///< index into backend_choices(); -1: default_backend()
   std::vector<std::string> free{"a", "d", "alpha"}, fix;
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
   int restarts = 1, threads = 1, max_sweeps = 400, ik_starts = 16;
@@ -159,7 +161,9 @@ struct Cli {
   void add_backend_option(CLI::App& app) {
     CLI::Option* option = ftk::app::add_choice(
         app, "--backend", backend, backend_choices(),
-        "coordinate (Algorithm 1) or nlopt:bobyqa|cobyla|neldermead|sbplx|direct|crs2");
+        "coordinate (Algorithm 1) or nlopt:bobyqa|cobyla|neldermead|sbplx|direct|crs2 "
+        "(default: coordinate for redundancy 1; nlopt:neldermead for redundancy >= 2 where "
+        "this ftk_design has NLopt, else coordinate)");
 #ifndef FTK_HAVE_NLOPT
     // Added last, so it runs before the membership check.
     option->transform(CLI::Validator(
@@ -174,7 +178,26 @@ struct Cli {
 
   CLI::Option* restarts_option = nullptr;
 
-  std::string backend_name() const { return backend_choices()[backend].first; }
+  /// --backend, else by redundancy r: Nelder–Mead for r ≥ 2 where this build has NLopt (it
+  /// reaches the optimum in far fewer evaluations there; README.md, "Benchmarks"), else the
+  /// coordinate ascent.
+  int backend_index(int redundancy) const {
+    if (backend >= 0) return backend;
+#ifdef FTK_HAVE_NLOPT
+    if (redundancy >= 2)
+      for (std::size_t i = 1; i < std::size(ftk::design::kAllNloptAlgorithms) + 1; ++i)
+        if (ftk::design::kAllNloptAlgorithms[i - 1] == ftk::design::NloptAlgorithm::neldermead)
+          return static_cast<int>(i);
+#endif
+    static_cast<void>(redundancy);
+    return 0;
+  }
+  std::string backend_name(int redundancy) const {
+    return backend_choices()[backend_index(redundancy)].first;
+  }
+  static int redundancy(const ftk::DhTable& table, std::optional<ftk::Task> task) {
+    return table.dof() - ftk::task_dim(ftk::detail::resolve_task(table, task));
+  }
 
   /// The entries --free and --fix leave free, lengths up to --max-length.
   ftk::design::DesignSpace space(int dof) const {
@@ -220,8 +243,8 @@ struct Cli {
     r.batch.first = restart > 0 ? restart - 1 : 0;
     r.batch.threads = threads;
 #ifdef FTK_HAVE_NLOPT
-    if (backend > 0)
-      r.backend = ftk::design::nlopt_backend(ftk::design::kAllNloptAlgorithms[backend - 1]);
+    if (const int b = backend_index(redundancy(table, common.task)); b > 0)
+      r.backend = ftk::design::nlopt_backend(ftk::design::kAllNloptAlgorithms[b - 1]);
 #endif
     return r;
   }
@@ -230,13 +253,14 @@ struct Cli {
 /// One design's row: how it was found (design K is restart K), its size, ranges, singular
 /// configuration and table. A run that measured no design (failed, or stopped during its first
 /// measure) has empty figures.
-CsvRow design_row(const ftk::design::BatchDesign& design, int n, const Cli& cli) {
+CsvRow design_row(const ftk::design::BatchDesign& design, int n, const std::string& backend,
+                  const Cli& cli) {
   const ftk::design::DesignResult& r = design.result;
   const auto figure = [&r](double x) { return r.measured ? std::optional(x) : std::nullopt; };
   CsvRow row;
   add(row, "design", std::to_string(design.restart + 1));
   add(row, "seed", std::to_string(design.seed));
-  add(row, "backend", cli.backend_name());
+  add(row, "backend", backend);
   add(row, "status", ftk::design::to_string(r.status));
   add(row, "size_rad", figure(r.size));
   add(row, "optimal_size_rad", r.optimal_size);
@@ -333,8 +357,9 @@ int run(const Cli& cli, const char* argv0) {
   }
 
   std::vector<CsvRow> rows;
+  const std::string backend = cli.backend_name(Cli::redundancy(table, cli.common.task));
   for (const ftk::design::BatchDesign& design : designs)
-    rows.push_back(design_row(design, table.dof(), cli));
+    rows.push_back(design_row(design, table.dof(), backend, cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   ftk::app::write_output(cli.out_path, ftk::app::format_rows(cli.format, rows, false));
   if (!cli.quiet)

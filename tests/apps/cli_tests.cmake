@@ -402,10 +402,21 @@ ftk_cli_test(design.pa10 EXE "${_design}" SETUP design_pa10 TIMEOUT 1200
   FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
 ftk_cli_test(analyze.design_pa10 FIXTURE design_pa10 ARGS --dh "${_cli_work}/design.pa10/out/design_2.csv"
   VALUES "size_rad~43.938:43.9823" "optimal_size_rad~43.9822:43.9823")
+# The default backend by redundancy (README, "Benchmarks"): Nelder-Mead for r >= 2 where the
+# build has NLopt, the coordinate ascent otherwise; --backend overrides it.
+if(FTK_HAVE_NLOPT)
+  set(_default_r2 "nlopt:neldermead")
+else()
+  set(_default_r2 "coordinate")
+endif()
+ftk_cli_test(design.default_backend_r2 EXE "${_design}" ARGS --dh "${_baselines}/8dof.csv" --quiet
+  --max-evaluations 1 VALUES backend=${_default_r2} evaluations=1)
+ftk_cli_test(design.backend_overrides_default EXE "${_design}" ARGS --dh "${_baselines}/8dof.csv"
+  --quiet --max-evaluations 1 --backend coordinate VALUES backend=coordinate evaluations=1)
 ftk_cli_test(design.8dof EXE "${_design}" SETUP design_8dof TIMEOUT 3000
   ARGS --dh "${_baselines}/8dof.csv" --seed 1 --restarts 2 --threads 2 --quiet
     --out designs.csv --out-dir out
-  FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
+  FILE designs.csv FILE_MATCHES "\n1,1,${_default_r2},optimal,[^\n]*\n2,[0-9]+,${_default_r2},optimal,")
 ftk_cli_test(analyze.design_8dof FIXTURE design_8dof ARGS --dh "${_cli_work}/design.8dof/out/design_1.csv"
   VALUES "size_rad~50.215:50.2655" "optimal_size_rad~50.2654:50.2655" "size_locked_rad>0" "size_eq7_rad>0")
 # Same CSV whatever --threads is (timing columns aside).
