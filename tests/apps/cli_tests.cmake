@@ -453,7 +453,7 @@ foreach(_m locked union)
   ftk_cli_test(design.measure_${_m} EXE "${_design}" SETUP design_measure_${_m}
     ARGS --dh "${_baselines}/8dof.csv" --measure ${_m} --max-evaluations 3 --quiet
       --out designs.csv --out-dir out
-    FILE designs.csv FILE_MATCHES "^design,[^\n]*\n1,1,coordinate,budget,")
+    FILE designs.csv FILE_MATCHES "^design,[^\n]*\n1,1,${_default_r2},budget,")
 endforeach()
 ftk_cli_test(analyze.design_measure_locked FIXTURE design_measure_locked
   WORKDIR "${_cli_work}/design.measure_locked" ARGS --dh out/design_1.csv
@@ -597,7 +597,7 @@ ftk_cli_test(analyze.trace_parent_missing RC 4 TIMEOUT 0.5
 set(_signal "${CMAKE_CURRENT_LIST_DIR}/run_signal.sh")
 # Each run must end within 1 s of the (last) signal: every measure checks the stop flag at each
 # step (ftk/stop_flag.hpp), so not even an evaluation under way delays the exit.
-set(_interrupted_row "^[0-9]+,[0-9]+,coordinate,interrupted,[0-9]")
+set(_interrupted_row "^[0-9]+,[0-9]+,${_default_r2},interrupted,[0-9]")
 foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
               "int_twice;130;INT,TERM;-")
   list(GET _case 0 _name)
@@ -613,11 +613,12 @@ endforeach()
 # --measure union for r = 2: the objective is the size itself, so a run interrupted before its
 # final measure keeps the locked-joint figure (size_locked_rad, the 11th column, not empty); with
 # the default eq. 7 objective (a --measure that were ignored) it would be empty (README). The
-# signal comes 8 s after the start, when the baseline's own measure (about 2 s) is done.
+# signal comes 8 s after the start, when the baseline's own measure (about 2 s) is done; the
+# coordinate ascent, since Nelder-Mead (the default here with NLopt) may be done by then.
 add_test(NAME cli.design.signal_measure_union
   COMMAND sh "${_signal}" 5 INT 8 1 "${_cli_work}/design.signal_measure_union" designs.csv
     "^1,1,coordinate,interrupted,([^,]*,){6}[0-9]" $<TARGET_FILE:ftk_design>
-    --dh "${_baselines}/8dof.csv" --measure union --quiet --out designs.csv)
+    --dh "${_baselines}/8dof.csv" --measure union --backend coordinate --quiet --out designs.csv)
 set_tests_properties(cli.design.signal_measure_union PROPERTIES TIMEOUT 120)
 # --find-max stops between its starts and prints the largest location found so far: a row of
 # the 8-joint arm with a size.
