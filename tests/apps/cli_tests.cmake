@@ -402,10 +402,21 @@ ftk_cli_test(design.pa10 EXE "${_design}" SETUP design_pa10 TIMEOUT 1200
   FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
 ftk_cli_test(analyze.design_pa10 FIXTURE design_pa10 ARGS --dh "${_cli_work}/design.pa10/out/design_2.csv"
   VALUES "size_rad~43.938:43.9823" "optimal_size_rad~43.9822:43.9823")
+# The default backend by redundancy (README, "Benchmarks"): Nelder-Mead for r >= 2 where the
+# build has NLopt, the coordinate ascent otherwise; --backend overrides it.
+if(FTK_HAVE_NLOPT)
+  set(_default_r2 "nlopt:neldermead")
+else()
+  set(_default_r2 "coordinate")
+endif()
+ftk_cli_test(design.default_backend_r2 EXE "${_design}" ARGS --dh "${_baselines}/8dof.csv" --quiet
+  --max-evaluations 1 VALUES backend=${_default_r2} evaluations=1)
+ftk_cli_test(design.backend_overrides_default EXE "${_design}" ARGS --dh "${_baselines}/8dof.csv"
+  --quiet --max-evaluations 1 --backend coordinate VALUES backend=coordinate evaluations=1)
 ftk_cli_test(design.8dof EXE "${_design}" SETUP design_8dof TIMEOUT 3000
   ARGS --dh "${_baselines}/8dof.csv" --seed 1 --restarts 2 --threads 2 --quiet
     --out designs.csv --out-dir out
-  FILE designs.csv FILE_MATCHES "\n1,1,coordinate,optimal,[^\n]*\n2,[0-9]+,coordinate,optimal,")
+  FILE designs.csv FILE_MATCHES "\n1,1,${_default_r2},optimal,[^\n]*\n2,[0-9]+,${_default_r2},optimal,")
 ftk_cli_test(analyze.design_8dof FIXTURE design_8dof ARGS --dh "${_cli_work}/design.8dof/out/design_1.csv"
   VALUES "size_rad~50.215:50.2655" "optimal_size_rad~50.2654:50.2655" "size_locked_rad>0" "size_eq7_rad>0")
 # Same CSV whatever --threads is (timing columns aside).
@@ -442,7 +453,7 @@ foreach(_m locked union)
   ftk_cli_test(design.measure_${_m} EXE "${_design}" SETUP design_measure_${_m}
     ARGS --dh "${_baselines}/8dof.csv" --measure ${_m} --max-evaluations 3 --quiet
       --out designs.csv --out-dir out
-    FILE designs.csv FILE_MATCHES "^design,[^\n]*\n1,1,coordinate,budget,")
+    FILE designs.csv FILE_MATCHES "^design,[^\n]*\n1,1,${_default_r2},budget,")
 endforeach()
 ftk_cli_test(analyze.design_measure_locked FIXTURE design_measure_locked
   WORKDIR "${_cli_work}/design.measure_locked" ARGS --dh out/design_1.csv
@@ -586,7 +597,7 @@ ftk_cli_test(analyze.trace_parent_missing RC 4 TIMEOUT 0.5
 set(_signal "${CMAKE_CURRENT_LIST_DIR}/run_signal.sh")
 # Each run must end within 1 s of the (last) signal: every measure checks the stop flag at each
 # step (ftk/stop_flag.hpp), so not even an evaluation under way delays the exit.
-set(_interrupted_row "^[0-9]+,[0-9]+,coordinate,interrupted,[0-9]")
+set(_interrupted_row "^[0-9]+,[0-9]+,${_default_r2},interrupted,[0-9]")
 foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
               "int_twice;130;INT,TERM;-")
   list(GET _case 0 _name)
@@ -602,11 +613,12 @@ endforeach()
 # --measure union for r = 2: the objective is the size itself, so a run interrupted before its
 # final measure keeps the locked-joint figure (size_locked_rad, the 11th column, not empty); with
 # the default eq. 7 objective (a --measure that were ignored) it would be empty (README). The
-# signal comes 8 s after the start, when the baseline's own measure (about 2 s) is done.
+# signal comes 8 s after the start, when the baseline's own measure (about 2 s) is done; the
+# coordinate ascent, since Nelder-Mead (the default here with NLopt) may be done by then.
 add_test(NAME cli.design.signal_measure_union
   COMMAND sh "${_signal}" 5 INT 8 1 "${_cli_work}/design.signal_measure_union" designs.csv
     "^1,1,coordinate,interrupted,([^,]*,){6}[0-9]" $<TARGET_FILE:ftk_design>
-    --dh "${_baselines}/8dof.csv" --measure union --quiet --out designs.csv)
+    --dh "${_baselines}/8dof.csv" --measure union --backend coordinate --quiet --out designs.csv)
 set_tests_properties(cli.design.signal_measure_union PROPERTIES TIMEOUT 120)
 # --find-max stops between its starts and prints the largest location found so far: a row of
 # the 8-joint arm with a size.
