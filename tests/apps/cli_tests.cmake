@@ -592,12 +592,13 @@ ftk_cli_test(analyze.trace_parent_missing RC 4 TIMEOUT 0.5
 
 # ---- interrupts: SIGINT or SIGTERM stops a run (exit 5, the designs so far written whole, the
 # ones under way with status interrupted and their size so far), a second SIGINT exits at once
-# (130, nothing written). The 8-joint baseline with 4 restarts runs for minutes; the bounds are
-# generous (the machine may be loaded) but far below that.
+# (130, nothing written). The 8-joint baseline with 4 restarts of the coordinate ascent runs for
+# minutes (its default, Nelder-Mead, takes a second); the bounds are generous (the machine may be
+# loaded) but far below that.
 set(_signal "${CMAKE_CURRENT_LIST_DIR}/run_signal.sh")
 # Each run must end within 1 s of the (last) signal: every measure checks the stop flag at each
 # step (ftk/stop_flag.hpp), so not even an evaluation under way delays the exit.
-set(_interrupted_row "^[0-9]+,[0-9]+,${_default_r2},interrupted,[0-9]")
+set(_interrupted_row "^[0-9]+,[0-9]+,coordinate,interrupted,[0-9]")
 foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
               "int_twice;130;INT,TERM;-")
   list(GET _case 0 _name)
@@ -607,7 +608,7 @@ foreach(_case "int;5;INT;${_interrupted_row}" "term;5;TERM;${_interrupted_row}"
   add_test(NAME cli.design.signal_${_name}
     COMMAND sh "${_signal}" ${_rc} ${_signals} 2 1 "${_cli_work}/design.signal_${_name}"
       designs.csv "${_pattern}" $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv"
-      --restarts 4 --threads 2 --quiet --out designs.csv)
+      --backend coordinate --restarts 4 --threads 2 --quiet --out designs.csv)
   set_tests_properties(cli.design.signal_${_name} PROPERTIES TIMEOUT 120)
 endforeach()
 # --measure union for r = 2: the objective is the size itself, so a run interrupted before its
@@ -863,13 +864,14 @@ if(FTK_HAVE_URDF)
     STDERR "^ftk_analyze: chain 'world' -> 'tcp' [^\n]*\nftk_analyze: [^\n]*/kuka_iiwa7\\.urdf, robot 'kuka_iiwa7', chain world → tcp\n  7 joints, task pose \\(m = 6, redundancy 1\\), standard DH \\(converted from the URDF\\)\n  configuration \\[deg\\]: 0, 0, 0, 0, 0, 0, 0 \\(the URDF zero: every joint at 0; --q or --find-max measure elsewhere\\)\n  task Jacobian: rank 3 of 6, [^\n]*: exactly singular\n  joint limits: inside \\(not applied; --limits applies them\\)\n$")
 endif()
 # Progress on a stderr that is not a terminal: a line within 3 s of the start of a long design
-# (the 8-joint baseline, 5 s per restart), of a long --find-max and of a long measure (both
-# interrupted once the line is seen).
+# (the 8-joint baseline by the coordinate ascent, 5 s per restart), of a long --find-max and of a
+# long measure (both interrupted once the line is seen).
 set(_progress "${CMAKE_CURRENT_LIST_DIR}/run_progress.sh")
 add_test(NAME cli.design.progress
   COMMAND sh "${_progress}" 3 0 300 "${_cli_work}/design.progress"
     "^ftk_design: 0 of 1 restarts done, [0-9]+ evaluations(, best [0-9.]+ of 50\\.27 rad)?, [0-9] s elapsed, at most about [0-9]+ s left$"
-    $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv" --time-limit 5 --out designs.csv)
+    $<TARGET_FILE:ftk_design> --dh "${_baselines}/8dof.csv" --backend coordinate --time-limit 5
+    --out designs.csv)
 set_tests_properties(cli.design.progress PROPERTIES TIMEOUT 400)
 add_test(NAME cli.analyze.progress_find_max
   COMMAND sh "${_progress}" 3 5 60 "${_cli_work}/analyze.progress_find_max"

@@ -147,7 +147,8 @@ TEST(CoordinateAscent, FourJointBaselineReachesTheOptimum) {
 // With DesignOptions::pattern_move off the ascent is the source's Algorithm 1 exactly: the
 // figures are those of the code before the pattern move existed (ftk_design 919ab1e, --seed 1
 // --ik-starts 8 --snap 0 on this baseline: 147 evaluations, size 25.12536427393438, a_2 =
-// 0.46780415999999997 m).
+// 0.46780415999999997 m), the same steps to rounding (the measure's arithmetic has changed by
+// rounding since: docs/theory.md §2, "Regular points without an SVD").
 TEST(CoordinateAscent, WithoutThePatternMoveItIsTheSourcesAlgorithm) {
   const ftk::DhTable t = baseline("4dof.csv");
   ftk::design::DesignOptions o = quick_options();
@@ -156,8 +157,8 @@ TEST(CoordinateAscent, WithoutThePatternMoveItIsTheSourcesAlgorithm) {
       ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
   EXPECT_EQ(r.status, ftk::design::DesignStatus::optimal);
   EXPECT_EQ(r.evaluations, 147);
-  EXPECT_DOUBLE_EQ(r.size, 25.12536427393438);
-  EXPECT_DOUBLE_EQ(r.table.rows[1].a, 0.46780415999999997);
+  EXPECT_NEAR(r.size, 25.12536427393438, 1e-10);
+  EXPECT_NEAR(r.table.rows[1].a, 0.46780415999999997, 1e-12);
 }
 
 // The pattern move spends evaluations from the same budget as the sweeps: no run goes past

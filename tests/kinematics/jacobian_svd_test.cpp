@@ -162,10 +162,18 @@ TEST(JacobianGram, CriterionAgreesWithTheClosedFormOfThePlanarTwoLink) {
         ftk::JacobianGram<Task::planar> bounds(2);
         bounds.compute_matrix(data);
         const int side = bounds.compare_ratio_squared(r2);
-        if (side < 0) EXPECT_LT(ratio2, r2) << delta;
-        if (side > 0) EXPECT_GE(ratio2, r2) << delta;
-        if (ratio2 < r2 / 4.01) EXPECT_EQ(side, -1) << delta;
-        if (ratio2 > r2 * 4.01) EXPECT_EQ(side, 1) << delta;
+        if (side < 0) {
+          EXPECT_LT(ratio2, r2) << delta;
+        }
+        if (side > 0) {
+          EXPECT_GE(ratio2, r2) << delta;
+        }
+        if (ratio2 < r2 / 4.01) {
+          EXPECT_EQ(side, -1) << delta;
+        }
+        if (ratio2 > r2 * 4.01) {
+          EXPECT_EQ(side, 1) << delta;
+        }
       }
       if (gram.well_conditioned(min_ratio)) {
         EXPECT_NEAR(gram.sigma_max(), std::sqrt(l1), 1e-14 * std::sqrt(l1));

@@ -130,16 +130,21 @@ class CoordinateAscent {
       space_.clamp(trial);
       if (trial[i] == a.p[i]) break;  // at a bound
       Current next;
-      const bool okc = a.run.evaluate(trial, a.cur.q, next);
-      if (okc) a.saw(next.q);
-      if (!okc || next.size <= a.cur.size + options_.min_gain) break;
-      a.p = trial;
-      a.cur = next;
+      const bool ok = a.run.evaluate(trial, a.cur.q, next);
+      if (ok) a.saw(next.q);
+      if (!ok || next.size <= a.cur.size + options_.min_gain) break;
       moved = true;
-      if (a.run.best().offer(a.cur)) a.best_p = a.cur.p;
-      if ((a.stop = a.run.best().optimal())) break;
+      if (accept(a, trial, next)) break;
     }
     return moved;
+  }
+
+  /// Makes the evaluated trial the current design; true when that ends the run (optimal).
+  static bool accept(Ascent& a, const Eigen::VectorXd& trial, const Current& next) {
+    a.p = trial;
+    a.cur = next;
+    if (a.run.best().offer(a.cur)) a.best_p = a.cur.p;
+    return a.stop = a.run.best().optimal();
   }
 
   /// ftk's pattern move after a sweep that gained (see the top of this file): d = the sweep's
@@ -162,11 +167,8 @@ class CoordinateAscent {
         ok = a.run.evaluate(trial, a.seen_q, next);
       if (ok) a.saw(next.q);
       if (!ok || next.size <= a.cur.size + options_.min_gain) break;
-      a.p = trial;
-      a.cur = next;
       moved = true;
-      if (a.run.best().offer(a.cur)) a.best_p = a.cur.p;
-      if ((a.stop = a.run.best().optimal())) break;
+      if (accept(a, trial, next)) break;
     }
     return moved;
   }
