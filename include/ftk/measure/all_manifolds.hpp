@@ -4,7 +4,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +12,7 @@
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/ik.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/manifold_tracer.hpp"
@@ -51,16 +51,13 @@ template <Task T, int N>
 bool on_traced_early(const ManifoldTracer<T, N>& tracer, const Model<N>& model, Data<N>& data,
                      const Eigen::Isometry3d& x_d, const Eigen::Matrix<double, N, 1>& q,
                      double scale) {
-  constexpr int m = TaskTraits<T>::m;
   constexpr double on_traced = ManifoldTracer<T, N>::kOnTraced;
   if (!(tracer.distance_to_traced(q, on_traced) < on_traced)) return false;
   compute_kinematics(model, data, q);
   const double e = task_error<T>(x_d, data.tool).norm();
-  const Eigen::Matrix<double, m, m> JJt =
-      task_jacobian<T>(data) * task_jacobian<T>(data).transpose();
-  const double s2 =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m, m>>(JJt, Eigen::EigenvaluesOnly)
-          .eigenvalues()[0];  // σ_m²
+  JacobianGram<T, N> gram(model.dof());
+  gram.compute(data);
+  const double s2 = gram.sigma_min() * gram.sigma_min();
   if (!(scale * e <= 0.25 * s2)) return false;
   const double within = on_traced - 4 * e / std::sqrt(s2);
   return within > 0 && tracer.distance_to_traced(q, within) < within;
