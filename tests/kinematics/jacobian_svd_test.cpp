@@ -69,7 +69,7 @@ void check_gram_against_svd(int n, std::uint64_t seed) {
     SCOPED_TRACE(std::string(ftk::to_string(T)) + ", n = " + std::to_string(n) + ", trial " +
                  std::to_string(trial));
     GenericRobot<T> robot(rng, n);
-    ftk::JacobianGram<T> gram(n, true);
+    ftk::JacobianGram<T> gram(n);
     gram.compute(robot.data);
     const auto& sigma = robot.svd.sigma();
     ASSERT_TRUE(gram.well_conditioned(1e-3)) << "a generic random arm: pick another seed";
@@ -404,7 +404,7 @@ void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
   const ftk::Model<N> model(table);
   ftk::Data<N> data(model);
   ftk::JacobianSvd<T, N> svd(n);
-  ftk::JacobianGram<T, N> gram(n, true);
+  ftk::JacobianGram<T, N> gram(n);
   Eigen::Matrix<double, N, 1> grad(n), out(n);
   Eigen::Matrix<double, 6, N> dJ(6, n);
   Eigen::Matrix<double, N, N> P(n, n);

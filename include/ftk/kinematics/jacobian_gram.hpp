@@ -34,23 +34,16 @@ class JacobianGram {
   using TaskVector = Eigen::Matrix<Scalar, m, 1>;
   using JointVector = Eigen::Matrix<Scalar, N, 1>;
 
-  /// With `eigenvectors`, compute() also finds the left singular vector of σ_m (for
-  /// sigma_min_vectors()).
-  explicit JacobianGram(int n, bool eigenvectors = false)
-      : J_(m, n),
-        G_(Gram::Zero()),
-        lambda_(TaskVector::Zero()),
-        u_min_(TaskVector::Zero()),
-        n_(n),
-        eigenvectors_(eigenvectors) {
+  explicit JacobianGram(int n)
+      : J_(m, n), G_(Gram::Zero()), lambda_(TaskVector::Zero()), u_min_(TaskVector::Zero()), n_(n) {
     J_.setZero();
   }
 
-  /// G and its eigenvalues from the task rows of data.J (compute_jacobian must have run); with
-  /// `eigenvectors` false, not σ_m's singular vectors even where the constructor asked for them.
-  void compute(const Data<N, Scalar>& data, bool eigenvectors = true) {
+  /// G and its eigenvalues from the task rows of data.J (compute_jacobian must have run). The
+  /// eigenvectors, which only sigma_min_vectors() needs, are left for it to compute.
+  void compute(const Data<N, Scalar>& data) {
     J_ = task_jacobian<T>(data);
-    factor(eigenvectors && eigenvectors_);
+    factor();
   }
 
   /// As compute(data), with the columns of the joints where `locked` is true set to zero.
@@ -59,7 +52,7 @@ class JacobianGram {
     J_ = task_jacobian<T>(data);
     for (int i = 0; i < n_; ++i)
       if (locked[i]) J_.col(i).setZero();
-    factor(eigenvectors_);
+    factor();
   }
 
   /// σ_m/σ_1 ≥ min_ratio (and J ≠ 0): the quantities below are then exact to ~ε/min_ratio².
@@ -77,6 +70,7 @@ class JacobianGram {
     J_ = task_jacobian<T>(data);
     G_ = J_.lazyProduct(J_.transpose());
     lambda_.setZero();  // not computed: well_conditioned() and σ read false and 0
+    u_valid_ = false;
   }
 
   /// Compares (σ_m/σ_1)² with r2 from bounds, at a fifth of the eigenvalues' cost: −1 where it
@@ -113,10 +107,17 @@ class JacobianGram {
   const TaskJacobian& J() const { return J_; }
 
   /// The singular vectors of σ_m: u (the eigenvector of λ_min) and v = Jᵀu/σ_m (so that
-  /// uᵀJv = σ_m ≥ 0, as the SVD's pair). Needs `eigenvectors` and σ_m > 0; their error is
-  /// ~ε·κ²/2 times the SVD's, which well_conditioned() bounds.
+  /// uᵀJv = σ_m ≥ 0, as the SVD's pair). Needs σ_m > 0; their error is ~ε·κ²/2 times the SVD's,
+  /// which well_conditioned() bounds. The first call after compute() solves the eigenproblem
+  /// again, with eigenvectors (its eigenvalues are those of compute(): Eigen's tridiagonal QR
+  /// applies the same rotations whether or not it accumulates them).
   template <typename DV>
-  void sigma_min_vectors(TaskVector& u, Eigen::MatrixBase<DV>& v) const {
+  void sigma_min_vectors(TaskVector& u, Eigen::MatrixBase<DV>& v) {
+    if (!u_valid_) {
+      eigen_.compute(G_, Eigen::ComputeEigenvectors);
+      u_min_ = eigen_.eigenvectors().col(0);
+      u_valid_ = true;
+    }
     u = u_min_;
     v.noalias() = J_.transpose() * u_min_;
     v /= sigma_min();
@@ -149,19 +150,19 @@ class JacobianGram {
   }
 
  private:
-  void factor(bool eigenvectors) {
+  void factor() {
     G_ = J_.lazyProduct(J_.transpose());  // coefficient-wise: no GEMM set-up for 6 × 8
+    u_valid_ = false;
     if (!G_.allFinite()) {
       lambda_.setZero();
       return;
     }
-    eigen_.compute(G_, eigenvectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+    eigen_.compute(G_, Eigen::EigenvaluesOnly);
     if (eigen_.info() != Eigen::Success) {
       lambda_.setZero();
       return;
     }
     lambda_ = eigen_.eigenvalues();
-    if (eigenvectors) u_min_ = eigen_.eigenvectors().col(0);
   }
 
   TaskJacobian J_;
@@ -170,7 +171,7 @@ class JacobianGram {
   Eigen::SelfAdjointEigenSolver<Gram> eigen_;
   Eigen::LLT<Gram> llt_;
   int n_;
-  bool eigenvectors_;
+  bool u_valid_ = false;  // u_min_ is of the current G
 };
 
 }  // namespace ftk

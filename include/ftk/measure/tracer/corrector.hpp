@@ -50,7 +50,7 @@ class Corrector {
         dq_(model.dof()),
         v_(model.dof()),
         g_(model.dof()),
-        gram_(model.dof(), true),
+        gram_(model.dof()),
         svd_(model.dof()),
         x_d_(Eigen::Isometry3d::Identity()) {}
 
@@ -96,17 +96,18 @@ class Corrector {
   /// it), Newton with J⁺ converges only linearly, halving the error per iteration at best, and
   /// 12 iterations end short. It continues for up to kFoldRounds more rounds while each round at
   /// least halves the task error, and accepts an error within `fold_tolerance` where the point
-  /// lies in a singular set. Leaves the kinematics and the SVD at the result.
+  /// lies in a singular set. Leaves the kinematics at the result, not analysed: svd() computes
+  /// the SVD there when a caller wants it (the walks through singular sets only for --trace).
   bool correct_in_set(JointVector& q, double max_step, double fold_tolerance) {
-    if (correct(q, max_step)) return true;
+    if (correct(q, max_step, false)) return true;
     double before = task_distance<T>(x_d_, data_.tool);
     for (int round = 0; round < kFoldRounds; ++round) {
-      if (correct(q, max_step)) return true;
+      if (correct(q, max_step, false)) return true;
       const double now = task_distance<T>(x_d_, data_.tool);
       if (!(now < 0.5 * before)) break;
       before = now;
     }
-    return task_distance<T>(x_d_, data_.tool) <= fold_tolerance && sigma_ratio() < kSetRatio;
+    return task_distance<T>(x_d_, data_.tool) <= fold_tolerance && in_singular_set();
   }
 
   /// One step of eq. 6 from q along the unit tangent t, with γ halved until it is accepted (or
@@ -185,7 +186,7 @@ class Corrector {
       gram_.compute_matrix(data_);
       const int side = gram_.compare_ratio_squared(kSetRatio * kSetRatio);
       if (side != 0) return side < 0;
-      gram_.compute(data_, false);  // no singular vectors: analysed_ stays false
+      gram_.compute(data_);  // analysed_ stays false: analyse() also decides on the SVD
     }
     return gram_.ratio_squared() < kSetRatio * kSetRatio;
   }

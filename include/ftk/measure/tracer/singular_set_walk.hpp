@@ -63,7 +63,8 @@ bool moved_joints_full(const Eigen::Matrix<double, N, 1>& t, const BranchCoverag
 /// (options.singular_set_length) and by the step budget (result.steps). Every point is
 /// corrected onto f(θ) = x_d with correct_in_set(), since Newton converges only linearly at a
 /// fold; the walk ends where a correction fails or turns back, at a joint limit, or once every
-/// joint it moves is full. keep(θ, s, cond) records each sample; the joint ranges swept are
+/// joint it moves is full. keep(θ, s, cond) records each sample (cond only where
+/// options.record_samples asks for the samples: an SVD per sample); the joint ranges swept are
 /// added to result.sets.
 template <Task T, int N, class Keep>
 void walk_singular_set(Corrector<T, N>& corrector, const JointLimits& limits,
@@ -88,7 +89,7 @@ void walk_singular_set(Corrector<T, N>& corrector, const JointLimits& limits,
     ++result.steps;
     cov.step(q, next, ds);
     s += ds;
-    keep(next, s, corrector.condition());
+    keep(next, s, options.record_samples ? corrector.svd().condition_number() : kInf);
     if (cut) break;
     t = d / ds;
     q = next;
