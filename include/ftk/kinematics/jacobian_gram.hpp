@@ -40,10 +40,11 @@ class JacobianGram {
   }
 
   /// G and its eigenvalues from the task rows of data.J (compute_jacobian must have run). The
-  /// eigenvectors, which only sigma_min_vectors() needs, are left for it to compute.
-  void compute(const Data<N, Scalar>& data) {
+  /// eigenvectors, which only sigma_min_vectors() needs, are left for it to compute, unless
+  /// `eigenvectors` asks for them now (one eigen-solve instead of two where they will be needed).
+  void compute(const Data<N, Scalar>& data, bool eigenvectors = false) {
     J_ = task_jacobian<T>(data);
-    factor();
+    factor(eigenvectors);
   }
 
   /// As compute(data), with the columns of the joints where `locked` is true set to zero.
@@ -52,7 +53,7 @@ class JacobianGram {
     J_ = task_jacobian<T>(data);
     for (int i = 0; i < n_; ++i)
       if (locked[i]) J_.col(i).setZero();
-    factor();
+    factor(false);
   }
 
   /// σ_m/σ_1 ≥ min_ratio (and J ≠ 0): the quantities below are then exact to ~ε/min_ratio².
@@ -150,19 +151,23 @@ class JacobianGram {
   }
 
  private:
-  void factor() {
+  void factor(bool eigenvectors) {
     G_ = J_.lazyProduct(J_.transpose());  // coefficient-wise: no GEMM set-up for 6 × 8
     u_valid_ = false;
     if (!G_.allFinite()) {
       lambda_.setZero();
       return;
     }
-    eigen_.compute(G_, Eigen::EigenvaluesOnly);
+    eigen_.compute(G_, eigenvectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
     if (eigen_.info() != Eigen::Success) {
       lambda_.setZero();
       return;
     }
     lambda_ = eigen_.eigenvalues();
+    if (eigenvectors) {
+      u_min_ = eigen_.eigenvectors().col(0);
+      u_valid_ = true;
+    }
   }
 
   TaskJacobian J_;

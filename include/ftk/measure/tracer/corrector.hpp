@@ -45,6 +45,7 @@ class Corrector {
       : model_(&model),
         iterations_(options.corrector_iterations),
         tolerance_(options.corrector_tolerance),
+        watch_ratio_(options.watch_ratio),
         data_(model),
         J_(m, model.dof()),
         dq_(model.dof()),
@@ -195,7 +196,10 @@ class Corrector {
   /// σ from the eigenvalues of J Jᵀ at the current kinematics; the SVD as well where the point
   /// is not regular.
   void analyse() {
-    gram_.compute(data_);
+    // The slope of σ_m, which needs σ_m's singular vectors, is asked for below the watch ratio:
+    // where the point before was near it, the eigenvectors come with the eigenvalues.
+    gram_.compute(data_, last_ratio_ < 2 * watch_ratio_);
+    last_ratio_ = std::sqrt(gram_.ratio_squared());
     analysed_ = true;
     svd_valid_ = false;
     if (!gram_.well_conditioned(kGramRatio)) ensure_svd();
@@ -226,6 +230,8 @@ class Corrector {
   const Model<N>* model_;
   int iterations_;
   double tolerance_;
+  double watch_ratio_;
+  double last_ratio_ = 1;  // σ_m/σ_1 at the point analysed before
   Data<N> data_;
   Eigen::Matrix<double, m, N> J_;
   JointVector dq_, v_, g_;
