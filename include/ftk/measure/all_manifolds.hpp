@@ -7,8 +7,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "ftk/error.hpp"
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/ik.hpp"
@@ -29,6 +31,10 @@ struct ManifoldsOptions {
   /// manifold, and drop it there. The solves that go on are the plain ones, so the manifolds
   /// and sizes are the same either way, bit for bit.
   bool reject_early = true;
+  /// Further IK starts, solved and traced before the random ones (one angle per joint): e.g. the
+  /// solutions of a nearby location (TraceResult::starts), which lead to its manifolds' nearby
+  /// counterparts in a few iterations each, so that fewer random starts are needed there.
+  std::vector<Eigen::VectorXd> starts;
 };
 
 namespace detail {
@@ -66,8 +72,8 @@ bool on_traced_early(const ManifoldTracer<T, N>& tracer, const Model<N>& model, 
 }  // namespace detail
 
 /// Traces every manifold of x_d found from `start` (a solution, e.g. the singular
-/// configuration) and from `options.ik_starts` seeded random IK starts (inside the joint
-/// limits when options.trace.limits is set). Redundancy 1 only.
+/// configuration), from the IK starts `options.starts` and from `options.ik_starts` seeded random
+/// ones (inside the joint limits when options.trace.limits is set). Redundancy 1 only.
 template <Task T, int N>
 TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
                             const Eigen::Matrix<double, N, 1>& start,
@@ -83,6 +89,15 @@ TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
   const auto on_traced = [&](const auto& q) {
     return detail::on_traced_early(tracer, model, data, x_d, Eigen::Matrix<double, N, 1>(q), scale);
   };
+  std::size_t given = 0;
+  for (; given < options.starts.size() && !stop_requested(options.trace.stop); ++given) {
+    if (options.starts[given].size() != model.dof())
+      throw InvalidArgument("trace_manifolds: start " + std::to_string(given + 1) + " has " +
+                            std::to_string(options.starts[given].size()) + " angles for " +
+                            std::to_string(model.dof()) + " joints");
+    Eigen::Matrix<double, N, 1> q = options.starts[given];
+    if (ik.solve(x_d, q, none, early, on_traced).converged()) tracer.trace_manifold(q);
+  }
   Random rng(Random::derive(options.seed, 0x1f));
   int k = 0;
   for (; k < options.ik_starts && !stop_requested(options.trace.stop); ++k) {
@@ -91,7 +106,8 @@ TraceResult trace_manifolds(const Model<N>& model, const Eigen::Isometry3d& x_d,
     if (ik.solve(x_d, q, none, early, on_traced).converged()) tracer.trace_manifold(q);
   }
   TraceResult result = tracer.result();
-  if (k < options.ik_starts) {  // a stop left starts out: manifolds may be missing
+  if (given < options.starts.size() || k < options.ik_starts) {
+    // a stop left starts out: manifolds may be missing
     result.interrupted = true;
     result.complete = false;
   }

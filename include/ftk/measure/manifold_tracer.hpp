@@ -101,6 +101,7 @@ class ManifoldTracer {
     if (corrector_.sigma_ratio() < Corrector::kSetRatio && singular_set_of(q) >= 0) return false;
     const int manifold = graph_.add_manifold();
     result_.manifolds = graph_.count_manifolds();
+    result_.starts.emplace_back(q);
     add_exact_circles(q);
     tracer::BranchQueue queue;
     if (corrector_.sigma_ratio() <= options_.singular_tolerance * 100 ||

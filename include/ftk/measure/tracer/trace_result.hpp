@@ -66,6 +66,9 @@ struct TraceResult {
   bool complete = true;      ///< false when a budget or a stop cut a branch
   bool interrupted = false;  ///< TraceOptions::stop ended the trace early
   std::vector<TraceSample> samples;
+  /// One solution on each manifold traced: where its trace began. A nearby location's measure
+  /// can start from them (ManifoldsOptions::starts; ftk/region/map.hpp).
+  std::vector<Eigen::VectorXd> starts;
 
   double range(int i) const { return sets[i].measure(); }
   double size() const {
