@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -67,8 +68,9 @@ inline std::string exit_code_help(const std::string& usage_errors) {
          "  2  usage error (" +
          usage_errors +
          ")\n"
-         "  3  input error (robot file missing, unreadable, malformed or not a valid robot; a\n"
-         "     URDF whose default tip is ambiguous or a gripper's finger: give --tip)\n"
+         "  3  input error (an input file missing, unreadable or malformed: the robot, or\n"
+         "     ftk_map's --locations; not a valid robot; a URDF whose default tip is ambiguous\n"
+         "     or a gripper's finger: give --tip)\n"
          "  4  output error (an output that cannot be written: checked before the work starts,\n"
          "     so a bad output path costs nothing)\n"
          "  5  interrupted (Ctrl-C, SIGTERM): the run stopped early; the results so far were "
@@ -219,6 +221,38 @@ inline CLI::Option* add_list(CLI::App& app, const std::string& name,
       });
 }
 
+/// `text`, comma-separated angles in degrees, in radians. Throws UsageError "OPTION: angle k 'x'
+/// is not a finite number of degrees". CLI11's own splitter keeps empty items (its list options
+/// drop them, and an angle dropped from `--q 10,,20` would shift the ones after it to the wrong
+/// joints).
+inline Eigen::VectorXd parse_degrees(const std::string& option, const std::string& text) {
+  std::vector<std::string> angles = CLI::detail::split(text, ',');
+  Eigen::VectorXd q(static_cast<Eigen::Index>(angles.size()));
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    CLI::detail::trim(angles[i]);
+    const std::optional<double> x = io::parse_double(angles[i]);
+    if (!x || !std::isfinite(*x))
+      throw UsageError(option + ": angle " + std::to_string(i + 1) + " '" + angles[i] +
+                       "' is not a finite number of degrees");
+    q[static_cast<Eigen::Index>(i)] = deg_to_rad(*x);
+  }
+  return q;
+}
+
+/// The unit quaternion of R with the sign fixed (qw ≥ 0; at qw = 0 the first non-zero of
+/// qx, qy, qz positive) so that the output is unique.
+inline Eigen::Quaterniond canonical_quaternion(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  const Eigen::Vector4d c(q.w(), q.x(), q.y(), q.z());
+  for (int k = 0; k < 4; ++k) {
+    if (c[k] == 0) continue;
+    if (c[k] < 0) q.coeffs() = -q.coeffs();
+    break;
+  }
+  return q;
+}
+
 /// The robot as read: its DH table (and its convention), the file it came from (resolved) and,
 /// for the comment of a written table, which part of that file it is; for a URDF, the robot's
 /// name and the chain's end links, which the summary echoes.
@@ -332,6 +366,17 @@ struct CommonOptions {
   /// The path as the user gave it, for messages.
   const std::string& given() const { return urdf_path.empty() ? dh_path : urdf_path; }
 
+  /// The configuration of `--q q_degrees` [rad], or the table's when it is blank. Throws
+  /// UsageError for a bad angle or the wrong count.
+  Eigen::VectorXd configuration(const std::string& q_degrees, const DhTable& table) const {
+    if (CLI::detail::trim_copy(q_degrees).empty()) return table.configuration();
+    const Eigen::VectorXd q = parse_degrees("--q", q_degrees);
+    if (q.size() != table.dof())
+      throw UsageError("--q has " + std::to_string(q.size()) + " angles, but " + given() + " has " +
+                       std::to_string(table.dof()) + " joints");
+    return q;
+  }
+
 #ifdef FTK_HAVE_URDF
   /// The chain of --base/--tip; a default tip the reader cannot choose (several ends, or a
   /// gripper's) says which option names it.
@@ -385,13 +430,15 @@ struct CommonOptions {
   }
 };
 
-/// Throws UsageError when the output `path` of `option` is the robot file `input`: the same
-/// path, or the same file by another name (a symbolic or hard link). With `replaced_directory`
-/// (--out-dir, which replaces the directory as a whole) a directory that holds `input`, or that
-/// exists and holds anything but a tool's design_K.csv and design_K.urdf files, is refused too.
-/// Called before any work, so that a mistake costs nothing.
+/// Throws UsageError when the output `path` of `option` is the input file `input` (`what`
+/// names it: the robot file, ftk_map's locations file): the same path, or the same file by
+/// another name (a symbolic or hard link). With `replaced_directory` (--out-dir, which replaces
+/// the directory as a whole) a directory that holds `input`, or that exists and holds anything
+/// but a tool's design_K.csv and design_K.urdf files, is refused too. Called before any work,
+/// so that a mistake costs nothing.
 inline void check_output_path(const std::string& option, const std::string& path,
-                              const std::string& input, bool replaced_directory = false) {
+                              const std::string& input, bool replaced_directory = false,
+                              const std::string& what = "the robot file") {
   namespace fs = std::filesystem;
   if (path.empty() || input.empty()) return;
   std::error_code ec_in, ec_out, ec_same;
@@ -399,7 +446,7 @@ inline void check_output_path(const std::string& option, const std::string& path
   const fs::path out = fs::weakly_canonical(fs::absolute(path, ec_out), ec_out);
   const bool same = (!ec_in && !ec_out && in == out) || fs::equivalent(path, input, ec_same);
   if (same)
-    throw UsageError(option + ": " + path + " is the robot file " + input +
+    throw UsageError(option + ": " + path + " is " + what + " " + input +
                      "; writing there would replace the input");
   if (!replaced_directory || ec_in || ec_out) return;
   if (std::mismatch(out.begin(), out.end(), in.begin(), in.end()).first == out.end())

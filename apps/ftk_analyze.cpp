@@ -27,20 +27,6 @@ namespace {
 using ftk::app::add;
 using ftk::app::CsvRow;
 
-/// The unit quaternion of R with the sign fixed (qw ≥ 0; at qw = 0 the first non-zero of
-/// qx, qy, qz positive) so that the output is unique.
-Eigen::Quaterniond canonical_quaternion(const Eigen::Matrix3d& R) {
-  Eigen::Quaterniond q(R);
-  q.normalize();
-  const Eigen::Vector4d c(q.w(), q.x(), q.y(), q.z());
-  for (int k = 0; k < 4; ++k) {
-    if (c[k] == 0) continue;
-    if (c[k] < 0) q.coeffs() = -q.coeffs();
-    break;
-  }
-  return q;
-}
-
 /// The columns of the result, for --help and README.md (the names say the unit: radians for the
 /// sizes and ranges, as the source's figures are, degrees for the angles of a configuration).
 const std::vector<ftk::app::ColumnDoc> kColumns = {
@@ -187,24 +173,7 @@ struct Cli {
 
   /// The configuration to measure [rad]: --q, else the table's.
   Eigen::VectorXd configuration(const ftk::DhTable& table) const {
-    if (CLI::detail::trim_copy(q_degrees).empty()) return table.configuration();
-    // CLI11's own splitter, which keeps empty items (its list options drop them, and an angle
-    // dropped from `--q 10,,20` would shift the ones after it to the wrong joints).
-    std::vector<std::string> angles = CLI::detail::split(q_degrees, ',');
-    Eigen::VectorXd q(static_cast<Eigen::Index>(angles.size()));
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-      CLI::detail::trim(angles[i]);
-      const std::optional<double> x = ftk::io::parse_double(angles[i]);
-      if (!x || !std::isfinite(*x))
-        throw ftk::app::UsageError("--q: angle " + std::to_string(i + 1) + " '" + angles[i] +
-                                   "' is not a finite number of degrees");
-      q[static_cast<Eigen::Index>(i)] = ftk::deg_to_rad(*x);
-    }
-    if (q.size() != table.dof())
-      throw ftk::app::UsageError("--q has " + std::to_string(q.size()) + " angles, but " +
-                                 common.given() + " has " + std::to_string(table.dof()) +
-                                 " joints");
-    return q;
+    return common.configuration(q_degrees, table);
   }
 
   ftk::AnalyzeOptions options(const std::atomic<bool>* stop) const {
@@ -235,7 +204,7 @@ void add_kinematics(CsvRow& row, const ftk::AnalyzeResult& r) {
   add(row, "x_m", p.x());
   add(row, "y_m", p.y());
   add(row, "z_m", p.z());
-  const Eigen::Quaterniond quat = canonical_quaternion(r.tool.linear());
+  const Eigen::Quaterniond quat = ftk::app::canonical_quaternion(r.tool.linear());
   add(row, "qw", quat.w());
   add(row, "qx", quat.x());
   add(row, "qy", quat.y());

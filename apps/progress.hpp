@@ -108,6 +108,13 @@ inline std::string best_so_far(const Progress& progress, double optimal_size) {
   return text;
 }
 
+/// ", about 3 min 05 s left" from the share of the work done so far, or "" when nothing or all
+/// of it is done.
+inline std::string time_left(double elapsed, long done, long total) {
+  if (done <= 0 || total <= done) return "";
+  return ", about " + format_duration(elapsed * static_cast<double>(total - done) / done) + " left";
+}
+
 /// ftk_design's beat: restarts done of total, evaluations, the best size so far of the optimum,
 /// the time elapsed and an estimate of the time left: from the restarts done, or before the
 /// first ends from the time limit (a restart ends at it, but for its final measure).
@@ -120,8 +127,7 @@ inline Heartbeat::Line design_beat(const char* tool, const Progress& progress, d
         " restarts done, " + std::to_string(progress.evaluations.load()) + " evaluations" +
         best_so_far(progress, optimal_size) + ", " + format_duration(elapsed) + " elapsed";
     if (done > 0 && total > done) {
-      s += ", about " + format_duration(elapsed * static_cast<double>(total - done) / done) +
-           " left";
+      s += time_left(elapsed, done, total);
     } else if (done == 0 && time_limit > 0 && total > 0) {
       const long waves = (total + threads - 1) / std::max(1, threads);
       s += ", at most about " + format_duration(std::max(0.0, waves * time_limit - elapsed)) +
@@ -143,11 +149,21 @@ inline Heartbeat::Line analyze_beat(const char* tool, const Progress& progress,
                     std::to_string(total) + " starts" + best_so_far(progress, optimal_size) + ", " +
                     format_duration(elapsed) + " elapsed";
     if (done > 0 && total > done)
-      s += ", about " + format_duration(elapsed * static_cast<double>(total - done) / done) +
-           " left";
+      s += time_left(elapsed, done, total);
     else if (done == total)
       s += "; measuring the largest";
     return s;
+  };
+}
+
+/// ftk_map's beat: locations measured of total, the largest size so far, the time elapsed and
+/// an estimate of the time left.
+inline Heartbeat::Line map_beat(const char* tool, const Progress& progress, double optimal_size) {
+  return [=, &progress](double elapsed) {
+    const long done = progress.done.load(), total = progress.total.load();
+    return std::string(tool) + ": " + std::to_string(done) + " of " + std::to_string(total) +
+           " locations" + best_so_far(progress, optimal_size) + ", " + format_duration(elapsed) +
+           " elapsed" + time_left(elapsed, done, total);
   };
 }
 
