@@ -1,10 +1,11 @@
 find_package(CLI11 2.0 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
-# The tools measure and design through the facades (ftk/analyze.hpp, ftk/design/run.hpp), whose
-# shapes ftk::precompiled compiles once for both; ftk_design's NLopt backend compiles its shapes
-# in translation units of their own (ftk_shape_sources), so that they build in parallel.
-foreach(app ftk_analyze ftk_design)
+# The tools measure, map and design through the facades (ftk/analyze.hpp, ftk/region/map.hpp,
+# ftk/design/run.hpp), whose shapes' measure ftk::precompiled compiles once for all three;
+# ftk_design's NLopt backend compiles its shapes in translation units of their own
+# (ftk_shape_sources), so that they build in parallel.
+foreach(app ftk_analyze ftk_design ftk_map)
   add_executable(${app} ${app}.cpp)
   target_include_directories(${app} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${app} PRIVATE ftk::ftk CLI11::CLI11 ftk_warnings)
@@ -27,6 +28,7 @@ foreach(app ftk_analyze ftk_design)
 endforeach()
 
 target_link_libraries(ftk_design PRIVATE Threads::Threads)
+target_link_libraries(ftk_map PRIVATE Threads::Threads)
 if(TARGET ftk::nlopt)
   ftk_shape_sources(_ftk_nlopt_srcs ftk_design_nlopt "ftk/design/nlopt/run.hpp"
     FTK_DETAIL_NLOPT_INSTANCES)

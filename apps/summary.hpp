@@ -1,7 +1,8 @@
 // The summary a person reads on stderr after a run (the CSV on stdout is for programs): which
 // robot and chain, the configuration measured and why, whether it is singular and inside the
 // joint limits, the size against its optimum and one line per joint with its coverage, and the
-// joints that keep the arm from being optimally fault tolerant (docs/theory.md §1, §3).
+// joints that keep the arm from being optimally fault tolerant (docs/theory.md §1, §3); for a
+// map, the region's figures (docs/theory.md §6).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +24,7 @@
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/progress.hpp"
+#include "ftk/region/map.hpp"
 
 namespace ftk::app {
 
@@ -60,6 +62,13 @@ inline std::string degrees(double radians) {
   s.erase(s.find_last_not_of('0') + 1);
   if (s.back() == '.') s.pop_back();
   return s == "-0" ? "0" : s;
+}
+
+/// "[#####---------------]": a share in [0, 1] as a bar of 20.
+inline std::string bar(double share) {
+  constexpr int kBar = 20;
+  const int filled = static_cast<int>(std::lround(std::clamp(share, 0.0, 1.0) * kBar));
+  return "[" + std::string(filled, '#') + std::string(kBar - filled, '-') + "]";
 }
 
 inline std::string joint_list(const std::vector<int>& joints) {
@@ -162,15 +171,13 @@ inline std::string size_summary(const SizeResult& size, const DhTable& table) {
   const int n = static_cast<int>(size.ranges.size());
   const int width = n >= 10 ? 2 : 1;
   std::vector<int> limiting;
-  constexpr int kBar = 20;
   for (int i = 0; i < n; ++i) {
     const double range = size.ranges[i], full = limits.width(i);
     const double share = full > 0 ? std::clamp(range / full, 0.0, 1.0) : 0.0;
-    const int filled = static_cast<int>(std::lround(share * kBar));
     if (share < kFullCoverage) limiting.push_back(i);
-    s += detail::format("    joint %-*d  [%s%s]  %5.1f of %5.1f deg  %5.1f %%\n", width, i + 1,
-                        std::string(filled, '#').c_str(), std::string(kBar - filled, '-').c_str(),
-                        rad_to_deg(range), rad_to_deg(full), 100 * share);
+    s += detail::format("    joint %-*d  %s  %5.1f of %5.1f deg  %5.1f %%\n", width, i + 1,
+                        detail::bar(share).c_str(), rad_to_deg(range), rad_to_deg(full),
+                        100 * share);
   }
   if (n == 0) return s;
   if (limiting.empty())
@@ -228,6 +235,56 @@ inline std::string design_summary(const char* tool, const Robot& robot, Task tas
   s += singularity_summary(at.sigma, task);
   s += limits_summary(r.table, q, limits);
   s += size_summary(r.report, r.table);
+  return s;
+}
+
+/// The unit of a grid's fault-tolerant measure: m³ for a volume, m² for an area, m for a length.
+inline const char* measure_unit(int dimension) {
+  switch (dimension) {
+    case 3:
+      return "m\u00b3";
+    case 2:
+      return "m\u00b2";
+    case 1:
+      return "m";
+  }
+  return "points";
+}
+
+/// ftk_map's summary: the robot, the region, how much of it was measured and is reachable, the
+/// fault-tolerant share of the reachable locations (a grid's volume, area or length too) and
+/// each joint's, the mean fraction and the worst location.
+inline std::string map_summary(const char* tool, const Robot& robot, const MapResult& map,
+                               const std::string& region, double tolerance) {
+  const RegionSummary& r = map.summary;
+  std::string s = std::string(tool) + ": " + robot_summary(robot, map.task, map.dof);
+  s += "  region: " + region + "\n";
+  s += detail::format("  measured: %d of %d locations%s\n", r.measured, r.locations,
+                      map.interrupted ? " (interrupted: the figures are the measured ones')" : "");
+  if (r.measured == 0) return s;
+  s += detail::format("  reachable: %d (%.1f %%)\n", r.reachable, 100 * r.reachability.value_or(0));
+  if (r.reachable == 0) return s;
+  s += detail::format("  fault tolerant (size >= %g %% of %.2f rad): %d of the reachable (%.1f %%)",
+                      100 * (1 - tolerance), map.optimal_size, r.fault_tolerant,
+                      100 * r.fault_tolerant_fraction.value_or(0));
+  if (r.fault_tolerant_measure)
+    s += detail::format(", %s %.4g %s",
+                        r.cell_dimension == 3   ? "volume"
+                        : r.cell_dimension == 2 ? "area"
+                        : r.cell_dimension == 1 ? "length"
+                                                : "count",
+                        *r.fault_tolerant_measure, measure_unit(r.cell_dimension));
+  s += "\n";
+  const int width = map.dof >= 10 ? 2 : 1;
+  for (int i = 0; i < map.dof; ++i)
+    s += detail::format("    joint %-*d  %s  %5.1f %% of the reachable locations\n", width, i + 1,
+                        detail::bar(r.joint_fractions[i]).c_str(), 100 * r.joint_fractions[i]);
+  s += detail::format("  mean fraction (size / optimum): %.4f\n", r.mean_fraction.value_or(0));
+  const LocationResult& worst = map.locations[r.worst];
+  const Eigen::Vector3d p = worst.location.translation();
+  s += detail::format(
+      "  worst: location %d at (%.4g, %.4g, %.4g) m, size %.2f of %.2f rad (%.1f %%)\n", r.worst,
+      p.x(), p.y(), p.z(), worst.size.size, map.optimal_size, 100 * worst.fraction());
   return s;
 }
 

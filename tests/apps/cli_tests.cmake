@@ -883,3 +883,157 @@ add_test(NAME cli.analyze.progress_measure
     "^ftk_analyze: measuring, [0-9] s elapsed$"
     $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/pa10.csv" --ik-starts 1000000)
 set_tests_properties(cli.analyze.progress_measure PROPERTIES TIMEOUT 120)
+
+# ---- ftk_map ------------------------------------------------------------------------------------
+set(_map "$<TARGET_FILE:ftk_map>")
+set(_apps_data "${CMAKE_CURRENT_SOURCE_DIR}/apps/data")
+set(_map_keys "index,x_m,y_m,z_m,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,limits")
+ftk_cli_test(map.help EXE "${_map}" ARGS --help
+  STDOUT "--dh FILE.*--tolerance.*--threads.*--grid GRID.*--locations FILE.*--around K.*--sample K.*Columns [^\n]*\n  index  +-  +[^\n]*\n.*\n  fault_tolerant  +-  +1 when size_rad >= [^\n]*\n.*Columns of --summary FILE[^\n]*\n.*\n  fault_tolerant_volume_m3  +m\\^3  .*Exit codes:.*2  usage error \\(bad option, no --dh or --urdf, not exactly one of --grid.*3  input error [^\n]*\n[^\n]*--locations.*5  interrupted")
+ftk_cli_test(map.version EXE "${_map}" ARGS --version STDOUT "^ftk_map ${PROJECT_VERSION}\n$")
+
+# A map of one location is ftk_analyze there, digit for digit: the tool location at the table
+# configuration, from --around 1 --radius 0 (the centre itself) and from a CSV file holding
+# ftk_analyze's x_m, y_m, z_m; the first IK start, the table's configuration, reaches it at once.
+set(_map_one "${_cli_work}/map.one_location")
+ftk_cli_test(map.analyze_4dof WORKDIR "${_map_one}" SETUP map_one_location
+  ARGS --dh "${_baselines}/4dof.csv" --quiet SAVE analyze_4dof.csv)
+ftk_cli_test(map.analyze_pa10 WORKDIR "${_map_one}" SETUP map_one_location
+  ARGS --dh "${_baselines}/pa10.csv" --quiet SAVE analyze_pa10.csv)
+set(_same_as_analyze "")
+foreach(_c x_m y_m z_m size_rad optimal_size_rad fraction manifolds min_cond range_1_rad range_2_rad
+    range_3_rad range_4_rad theta_1_deg theta_2_deg theta_3_deg theta_4_deg)
+  list(APPEND _same_as_analyze "${_c}=analyze_4dof.csv:${_c}")
+endforeach()
+ftk_cli_test(map.one_location_around EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
+  ARGS --dh "${_baselines}/4dof.csv" --around 1 --radius 0 --quiet
+  HEADER "${_map_keys}" VALUES index=0 reachable=1 fault_tolerant=0 complete=1 limits=off
+  SAME_VALUES ${_same_as_analyze})
+ftk_cli_test(map.one_location_file EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
+  ARGS --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/4dof_table_location.csv" --quiet
+  HEADER "${_map_keys}" SAME_VALUES ${_same_as_analyze})
+# The PA-10 at its table location: the source's 35.90 rad (docs/theory.md §4), as ftk_analyze.
+set(_same_as_analyze "")
+foreach(_c x_m qw qx qy qz size_rad manifolds min_cond range_1_rad range_4_rad range_6_rad
+    theta_4_deg)
+  list(APPEND _same_as_analyze "${_c}=analyze_pa10.csv:${_c}")
+endforeach()
+ftk_cli_test(map.one_location_pa10 EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
+  ARGS --dh "${_baselines}/pa10.csv" --around 1 --radius 0 --angle 0 --quiet
+  HEADER "index,x_m,y_m,z_m,qw,qx,qy,qz,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,range_5_rad,range_6_rad,range_7_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,theta_5_deg,theta_6_deg,theta_7_deg,limits"
+  VALUES "size_rad~35.85:35.95"
+  SAME_VALUES ${_same_as_analyze})
+
+# The rows do not depend on --threads (warm starts run in fixed chunks), nor on the format.
+ftk_cli_test(map.threads EXE "${_map}"
+  ARGS --dh "${_baselines}/4dof.csv" --around 40 --radius 0.05 --seed 3 --threads 1 --quiet
+  SAME_AS --dh "${_baselines}/4dof.csv" --around 40 --radius 0.05 --seed 3 --threads 2 --quiet)
+ftk_cli_test(map.seed_matters EXE "${_map}"
+  ARGS --dh "${_baselines}/4dof.csv" --around 3 --radius 0.05 --seed 3 --quiet
+  DIFFERENT_FROM --dh "${_baselines}/4dof.csv" --around 3 --radius 0.05 --seed 4 --quiet)
+# --sample: tool locations of random configurations, reachable by construction.
+ftk_cli_test(map.sample EXE "${_map}" ARGS --dh "${_baselines}/4dof.csv" --sample 3 --quiet
+  HEADER "${_map_keys}" VALUES index=0 reachable=1 "size_rad>0" "fraction~0:1")
+
+# An unreachable location is a row with reachable = 0 and empty figures, not an error; the
+# summary counts it out of the reachable ones.
+ftk_cli_test(map.unreachable EXE "${_map}"
+  ARGS --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/far_locations.csv" --summary summary.csv
+  HEADER "${_map_keys}" VALUES index=0 reachable=0 "size_rad=" "fraction=" fault_tolerant=0
+    "range_1_rad=" "manifolds=" "complete=" "min_cond=" "theta_1_deg=" "optimal_size_rad~25.1327:25.1328"
+  FILE summary.csv FILE_MATCHES "^locations,measured,reachable,reachability,fault_tolerant,fault_tolerant_fraction,joint_1_fraction,joint_2_fraction,joint_3_fraction,joint_4_fraction,mean_fraction,worst_index,worst_fraction,tolerance\n2,2,1,0\\.5,0,0,1,0,0,0,0\\.58[0-9]*,1,0\\.58[0-9]*,0\\.01\n$"
+  STDERR "\n  region: [^\n]*far_locations\\.csv \\(2 locations\\)\n  measured: 2 of 2 locations\n  reachable: 1 \\(50\\.0 %\\)\n  fault tolerant \\(size >= 99 % of 25\\.13 rad\\): 0 of the reachable \\(0\\.0 %\\)\n    joint 1  \\[####################\\]  100\\.0 % of the reachable locations\n")
+
+# A planar 3-link arm over a 3 x 3 grid of ±0.2 m (tests/apps/data/planar3.csv): joint 1 is
+# fault tolerant exactly where |p| <= l2 + l3 - l1 = 0.3 m (the circle its elbow runs on stays
+# within the reach l2 + l3 of the location and outside |l2 - l3|), so at all 9 points; joints 2
+# and 3 nowhere (each would need |p| >= 1.5 m and <= 0.3 m at once), nor the whole arm: area 0.
+ftk_cli_test(map.planar_grid EXE "${_map}"
+  ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --out rows.csv
+    --summary summary.csv
+  STDOUT "^$" FILE summary.csv
+  FILE_MATCHES "^locations,[^\n]*,tolerance,fault_tolerant_area_m2\n9,9,9,1,0,0,1,0,0,0\\.[0-9]+,[0-8],0\\.[0-9]+,0\\.01,0\n$")
+ftk_cli_test(map.planar_grid_rows EXE "${_map}"
+  ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --format json
+  STDOUT "^\\[\n {\"index\": 0, \"x_m\": -0\\.2, \"y_m\": -0\\.2, \"z_m\": 0, \"reachable\": 1, [^\n]*\"range_1_rad\": 6\\.283185307179586, ")
+
+if(FTK_PYTHON3)
+  # An unreachable row's empty figures are null (the checker wants every empty cell null); the
+  # table agrees with the CSV, and the README's column tables with --help.
+  ftk_cli_test(map.format_json EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" --array --keys "${_map_keys}" json "${_map}"
+      --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/far_locations.csv" --quiet
+    STDOUT "^json: 2 row\\(s\\) of 21 columns agree with the CSV\n$")
+  ftk_cli_test(map.format_table EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" table "${_map}" --dh "${_baselines}/4dof.csv"
+      --locations "${_apps_data}/far_locations.csv" --quiet
+    STDOUT "^table: 2 row\\(s\\) of 21 columns agree with the CSV\n$")
+  ftk_cli_test(map.help_columns_in_readme EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" readme "${PROJECT_SOURCE_DIR}/README.md" "${_map}")
+endif()
+
+# --out is written atomically: nothing where it cannot be written (checked before the work), and
+# never over an input.
+ftk_cli_test(map.out EXE "${_map}" ARGS --dh "${_baselines}/4dof.csv" --around 2 --radius 0.01
+  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys}\n0,[^\n]*\n1,[^\n]*\n$")
+ftk_cli_test(map.out_unwritable EXE "${_map}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/4dof.csv" --sample 1000000 --out no/such/rows.csv
+  STDOUT "^$" STDERR "^ftk_map: --out: no/such/rows\\.csv: error: cannot write there")
+ftk_cli_test(map.summary_unwritable EXE "${_map}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/4dof.csv" --sample 1000000 --summary no/such/summary.csv
+  STDOUT "^$" STDERR "^ftk_map: --summary: no/such/summary\\.csv: error: cannot write there")
+ftk_cli_test(map.out_is_input EXE "${_map}" RC 2 COPY "${_apps_data}/far_locations.csv=${_cli_work}/map.out_is_input/far.csv"
+  ARGS --dh "${_baselines}/4dof.csv" --locations far.csv --out ./far.csv UNCHANGED far.csv
+  STDERR "^ftk_map: --out: \\./far\\.csv is the locations file far\\.csv")
+
+# Usage errors (exit 2) and input errors (exit 3, file:line:column).
+ftk_cli_test(map.no_locations EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
+  STDERR "^ftk_map: Exactly 1 option from \\[--grid,--locations,--around,--sample\\] is required\nRun with --help")
+ftk_cli_test(map.two_sources EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --sample 3 --around 3 --radius 0.1
+  STDERR "^ftk_map: Exactly 1 option from [^\n]* is required and 2 were given\n")
+ftk_cli_test(map.around_needs_radius EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" --around 3
+  STDERR "^ftk_map: --around requires --radius")
+ftk_cli_test(map.bad_grid EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" --grid 0:1:3,0:1
+  STDOUT "^$" STDERR "^ftk_map: --grid: axis y '0:1' is not LO:HI:COUNT\n")
+ftk_cli_test(map.bad_grid_count EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --grid 0:1:3,0:1:3,0:1:2.5
+  STDERR "^ftk_map: --grid: axis z: COUNT '2\\.5' is not a whole number from 1 to 10000000\n")
+ftk_cli_test(map.grid_planar_axes EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" --grid 0:1:3,0:1:3
+  STDERR "^ftk_map: --grid: the position task needs three axes")
+ftk_cli_test(map.bad_orientation EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/pa10.csv" --grid 0:0:1,0:0:1,1:1:1 --orientation 10,x,0
+  STDERR "^ftk_map: --orientation: angle 2 'x' is not a finite number of degrees\n")
+ftk_cli_test(map.orientation_count EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/pa10.csv" --grid 0:0:1,0:0:1,1:1:1 --orientation 10,0
+  STDERR "^ftk_map: --orientation takes 3 angles ROLL,PITCH,YAW, got 2\n")
+ftk_cli_test(map.bad_q EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" --sample 1 --q 1,2
+  STDERR "^ftk_map: --q has 2 angles, but [^\n]*4dof\\.csv has 4 joints\n")
+ftk_cli_test(map.bad_locations EXE "${_map}" RC 3
+  ARGS --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/bad_locations.csv"
+  STDOUT "^$" STDERR "^ftk_map: [^\n]*/bad_locations\\.csv:3:12: error: z 'abc' is not a number\n$")
+ftk_cli_test(map.missing_locations EXE "${_map}" RC 3
+  ARGS --dh "${_baselines}/4dof.csv" --locations no/such/region.csv
+  STDERR "^ftk_map: no/such/region\\.csv: error: no such file\n$")
+ftk_cli_test(map.bad_robot EXE "${_map}" RC 3 ARGS --dh "${CMAKE_CURRENT_SOURCE_DIR}/data/bad_row.csv" --sample 1
+  STDERR "^ftk_map: [^\n]*/bad_row\\.csv:5:6: error: ")
+
+# SIGINT stops a long map (8000 PA-10 locations, half a minute on two threads) within a second:
+# exit 5, the rows of the locations measured so far written whole; a second signal exits at once.
+foreach(_case "int;5;INT;^[0-9]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,1," "int_twice;130;INT,TERM;-")
+  list(GET _case 0 _name)
+  list(GET _case 1 _rc)
+  list(GET _case 2 _signals)
+  list(GET _case 3 _pattern)
+  add_test(NAME cli.map.signal_${_name}
+    COMMAND sh "${_signal}" ${_rc} ${_signals} 2 1 "${_cli_work}/map.signal_${_name}"
+      rows.csv "${_pattern}" $<TARGET_FILE:ftk_map> --dh "${_baselines}/pa10.csv"
+      --grid=-0.1:0.1:20,0.31:0.51:20,-0.5:-0.3:20 --threads 2 --quiet --out rows.csv)
+  set_tests_properties(cli.map.signal_${_name} PROPERTIES TIMEOUT 120)
+endforeach()
+add_test(NAME cli.map.progress
+  COMMAND sh "${_progress}" 3 5 60 "${_cli_work}/map.progress"
+    "^ftk_map: [0-9]+ of 8000 locations(, best [0-9.]+ of 43\\.98 rad)?, [0-9] s elapsed"
+    $<TARGET_FILE:ftk_map> --dh "${_baselines}/pa10.csv" --grid=-0.1:0.1:20,0.31:0.51:20,-0.5:-0.3:20
+    --out rows.csv)
+set_tests_properties(cli.map.progress PROPERTIES TIMEOUT 120)

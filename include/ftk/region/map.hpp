@@ -94,7 +94,8 @@ struct MapResult {
   Task task = Task::pose;
   int dof = 0;
   int redundancy = 0;
-  double optimal_size = 0;                ///< n·2π, or Σ limit widths with size.limits
+  double optimal_size = 0;  ///< n·2π, or Σ limit widths with size.limits
+  bool limits = false;      ///< the joint limits were applied (MapOptions::size.limits)
   std::vector<LocationResult> locations;  ///< one per location of the region, in its order
   RegionSummary summary;
   bool interrupted = false;  ///< options.stop left locations unmeasured

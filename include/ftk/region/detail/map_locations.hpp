@@ -139,6 +139,7 @@ MapResult map_locations(const Model<N>& model, const Eigen::VectorXd& reference,
   out.dof = n;
   out.redundancy = n - TaskTraits<T>::m;
   out.optimal_size = JointLimits(model, options.size.limits).optimum(n);
+  out.limits = options.size.limits;
   out.locations.resize(count);
   const std::size_t chunk = static_cast<std::size_t>(std::max(1, options.chunk));
   const std::size_t chunks = (count + chunk - 1) / chunk;
