@@ -1,6 +1,6 @@
-// The core of ftk, header-only on Eigen: kinematics, the measures of fault tolerance, the
-// designer, and the file formats that need no other library. The optional parts are included
-// on their own: ftk/urdf/urdf.hpp (reading URDF, needs urdfdom) and
+// The core of ftk, header-only on Eigen: kinematics, the measures of fault tolerance at a
+// location and over a region, the designer, and the file formats that need no other library. The
+// optional parts are included on their own: ftk/urdf/urdf.hpp (reading URDF, needs urdfdom) and
 // ftk/design/nlopt/nlopt_designer.hpp (the NLopt backend).
 #pragma once
 
@@ -38,4 +38,6 @@
 #include "ftk/measure/manifold_tracer.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/random.hpp"
+#include "ftk/region/locations.hpp"
+#include "ftk/region/map.hpp"
 #include "ftk/version.hpp"
