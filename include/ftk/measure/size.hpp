@@ -48,6 +48,9 @@ struct SizeResult {
   int redundancy = 0;
   double size = 0;
   Eigen::VectorXd ranges;
+  /// A_i per joint: the covered arcs whose measures are `ranges` (the tracer's for r = 1, the
+  /// locked-joint ∪ eq. 7 union for r ≥ 2, the chosen measure's otherwise; empty for r ≤ 0).
+  std::vector<ArcSet> sets;
   double optimal_size = 0;  ///< n·2π, or Σ limit widths with SizeOptions::limits
   bool limits = false;      ///< the joint limits were applied
   int manifolds = 0;
@@ -101,6 +104,7 @@ inline void take_traced(SizeResult& report) {
   const TraceResult& t = report.traced;
   report.size = t.size();
   for (int i = 0; i < report.ranges.size(); ++i) report.ranges[i] = t.range(i);
+  report.sets = t.sets;
   report.manifolds = t.manifolds;
   report.singular_points = static_cast<int>(t.singular_points.size());
   report.min_cond = t.min_cond;
@@ -122,6 +126,7 @@ void take_locked(SizeResult& report, const LockedJointResult<N>& r, bool is_size
   if (!is_size) return;
   report.size = r.size;
   report.ranges = r.ranges;
+  report.sets = r.sets;
   for (const auto& per_joint : r.witnesses)
     for (const auto& w : per_joint) dexterity.consider(report, w);
   report.manifolds = r.seeds;
@@ -139,6 +144,7 @@ void take_union(SizeResult& report, const LockedJointResult<N>& locked, const Eq
     both.merge(eq7.sets[i]);
     const double r = both.measure();
     report.ranges[i] = std::isfinite(r) ? r : 0.0;
+    report.sets[i] = std::move(both);
   }
 }
 
@@ -161,6 +167,7 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   report.optimal_size = JointLimits(model, options.limits).optimum(n);
   report.limits = options.limits;
   report.ranges = Eigen::VectorXd::Zero(n);
+  report.sets.assign(n, ArcSet());
   Data<N> data(model);
   forward_kinematics(model, data, q);
   const Eigen::Isometry3d x_d = data.tool;
@@ -197,6 +204,7 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
     if (options.method == SizeMethod::eq7) {
       report.size = e.size;
       report.ranges = e.ranges;
+      report.sets = e.sets;
       dexterity.consider(report, q);
       report.manifolds = 1;
     } else if (locked && !traced) {
