@@ -1,0 +1,50 @@
+"""ftk: design of optimally fault-tolerant redundant manipulators.
+
+Measure how much of each joint's circle the self-motion manifolds of a location cover (the
+size, docs/theory.md §1), trace the manifolds, drive an arm to a singularity and design arms
+whose manifolds cover every circle, with numpy arrays in and out::
+
+    import ftk
+    pa10 = ftk.Robot.from_dh("data/baselines/pa10.csv")
+    report = ftk.measure(pa10)          # at the table's configuration
+    report.size, report.ranges          # 35.90 rad, per-joint ranges [rad]
+
+Angles in arrays are radians and lengths metres; arguments named ``..._deg`` take degrees.
+Long calls release the GIL, and Ctrl-C interrupts them (KeyboardInterrupt). Bad files raise
+:class:`ParseError` (with ``file``, ``line``, ``column``, ``reason``), impossible arguments
+:class:`InvalidArgument`; both are ValueErrors. Figures: :mod:`ftk.plot` (matplotlib).
+"""
+
+from ._ftk import (
+    HAVE_NLOPT,
+    HAVE_URDF,
+    Design,
+    InvalidArgument,
+    ParseError,
+    Report,
+    Robot,
+    Singularity,
+    Trace,
+    __version__,
+    design,
+    find_singularity,
+    measure,
+    trace,
+)
+
+__all__ = [
+    "HAVE_NLOPT",
+    "HAVE_URDF",
+    "Design",
+    "InvalidArgument",
+    "ParseError",
+    "Report",
+    "Robot",
+    "Singularity",
+    "Trace",
+    "__version__",
+    "design",
+    "find_singularity",
+    "measure",
+    "trace",
+]

@@ -1,0 +1,1077 @@
+// _ftk: the compiled core of the Python package `ftk` (python/src/ftk/__init__.py re-exports
+// it). It binds the run-time facades — ftk::analyze and ftk::find_singularity
+// (ftk/analyze.hpp), ftk::design::run (ftk/design/run.hpp) — and the DH table they take, with
+// numpy arrays in and out (radians and metres, as in memory; degrees only where a name says
+// `_deg`). The measure itself is not compiled here: the module links ftk::precompiled and sees
+// its explicit instantiation declarations (FTK_PRECOMPILED).
+//
+// Long calls release the GIL and run on a worker thread while the calling thread waits in
+// slices of kSignalPoll and calls PyErr_CheckSignals between them, so that Ctrl-C sets the
+// library's StopFlag and the call raises KeyboardInterrupt within a fraction of a second.
+#include <nanobind/eigen/dense.h>
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/filesystem.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <Eigen/Core>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "ftk/analyze.hpp"
+#include "ftk/design/run.hpp"
+#include "ftk/error.hpp"
+#include "ftk/io/atomic_file.hpp"
+#include "ftk/io/dh_csv.hpp"
+#include "ftk/kinematics/data.hpp"
+#include "ftk/kinematics/forward_kinematics.hpp"
+#include "ftk/kinematics/model.hpp"
+#include "ftk/measure/joint_limits.hpp"
+#include "ftk/version.hpp"
+#ifdef FTK_PYTHON_HAVE_URDF
+#include "ftk/urdf/urdf.hpp"
+#endif
+#ifdef FTK_PYTHON_HAVE_NLOPT
+#include "ftk/design/nlopt/run.hpp"
+#endif
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace {
+
+using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
+using MatrixR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// ---- errors -------------------------------------------------------------------------------
+
+PyObject* g_parse_error = nullptr;       // ftk.ParseError(ValueError)
+PyObject* g_invalid_argument = nullptr;  // ftk.InvalidArgument(ValueError)
+
+void translate_exception(const std::exception_ptr& p, void*) {
+  try {
+    std::rethrow_exception(p);
+  } catch (const ftk::ParseError& e) {
+    nb::object error = nb::borrow(g_parse_error)(e.what());
+    error.attr("file") = e.file();
+    error.attr("line") = e.line();
+    error.attr("column") = e.column();
+    error.attr("reason") = e.reason();
+    PyErr_SetObject(g_parse_error, error.ptr());
+  } catch (const ftk::InvalidArgument& e) {
+    PyErr_SetString(g_invalid_argument, e.what());
+  }
+}
+
+[[noreturn]] void invalid(const std::string& message) { throw ftk::InvalidArgument(message); }
+
+// ---- interruptible calls -----------------------------------------------------------------
+
+constexpr auto kSignalPoll = std::chrono::milliseconds(20);
+
+/// f(stop) on a worker thread with the GIL released; the calling thread checks for signals
+/// every kSignalPoll. A signal handler that raises (Ctrl-C: KeyboardInterrupt) sets the flag,
+/// waits for f to return, and the exception propagates; f's own exceptions are rethrown here.
+template <typename F>
+auto interruptible(F&& f) {
+  using Result = decltype(f(ftk::StopFlag{}));
+  std::atomic<bool> stop{false};
+  std::optional<Result> result;
+  std::exception_ptr error;
+  std::mutex lock;
+  std::condition_variable finished;
+  bool done = false;
+  std::thread worker([&] {
+    try {
+      result.emplace(f(&stop));
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const std::lock_guard<std::mutex> guard(lock);
+    done = true;
+    finished.notify_all();
+  });
+  const auto wait_slice = [&] {
+    nb::gil_scoped_release release;
+    std::unique_lock<std::mutex> guard(lock);
+    return finished.wait_for(guard, kSignalPoll, [&] { return done; });
+  };
+  bool raised = false;
+  while (!wait_slice()) {
+    if (PyErr_CheckSignals() != 0) {
+      raised = true;
+      stop.store(true);
+      break;
+    }
+  }
+  {
+    nb::gil_scoped_release release;
+    worker.join();
+  }
+  if (raised) throw nb::python_error();
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
+}
+
+// ---- arguments ----------------------------------------------------------------------------
+
+nb::object numpy() { return nb::module_::import_("numpy"); }
+
+/// A 1-D float64 vector from any array-like (list, tuple, numpy array).
+Eigen::VectorXd vector_arg(nb::handle value, const char* name) {
+  nb::object a = numpy().attr("asarray")(value, "dtype"_a = "float64");
+  if (nb::cast<int>(a.attr("ndim")) != 1)
+    invalid(std::string(name) + " must be a 1-D sequence of numbers, got an array of shape " +
+            nb::cast<std::string>(nb::str(a.attr("shape"))));
+  return nb::cast<Eigen::VectorXd>(numpy().attr("ascontiguousarray")(a));
+}
+
+/// A 4x4 homogeneous transform from an array-like, checked to be a rigid motion.
+Eigen::Isometry3d transform_arg(nb::handle value, const char* name) {
+  nb::object a = numpy().attr("asarray")(value, "dtype"_a = "float64");
+  if (nb::cast<std::string>(nb::str(a.attr("shape"))) != "(4, 4)")
+    invalid(std::string(name) + " must be a 4x4 homogeneous transform, got shape " +
+            nb::cast<std::string>(nb::str(a.attr("shape"))));
+  const Matrix4 m = nb::cast<Matrix4>(numpy().attr("ascontiguousarray")(a));
+  if (!m.allFinite()) invalid(std::string(name) + " has a non-finite entry");
+  const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
+  if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-9) || R.determinant() < 0 ||
+      !m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1), 0) ||
+      m.row(3).head<3>().cwiseAbs().maxCoeff() != 0)
+    invalid(std::string(name) +
+            " must be a rigid transform: an orthonormal rotation (det +1) and last row 0 0 0 1");
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = m.topRightCorner<3, 1>();
+  return T;
+}
+
+std::optional<ftk::Task> task_arg(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  const std::optional<ftk::Task> t = ftk::parse_task(*name);
+  if (!t) invalid("unknown task '" + *name + "' (expected position, pose, orientation or planar)");
+  return t;
+}
+
+std::optional<ftk::Convention> convention_arg(const std::optional<std::string>& name) {
+  if (!name) return std::nullopt;
+  if (*name == "standard") return ftk::Convention::standard;
+  if (*name == "modified") return ftk::Convention::modified;
+  invalid("unknown convention '" + *name + "' (expected standard or modified)");
+}
+
+/// q, or the table's configuration when q is None; checked against the joint count.
+Eigen::VectorXd configuration_arg(const ftk::DhTable& table, nb::handle q) {
+  if (q.is_none()) return table.configuration();
+  Eigen::VectorXd v = vector_arg(q, "q");
+  if (v.size() != table.dof())
+    invalid("q has " + std::to_string(v.size()) + " angles for " + std::to_string(table.dof()) +
+            " joints");
+  if (!v.allFinite()) invalid("q has a non-finite angle");
+  return v;
+}
+
+// ---- conversions out ----------------------------------------------------------------------
+
+Matrix4 matrix_of(const Eigen::Isometry3d& T) { return T.matrix(); }
+
+/// The arcs of a set as (lo, hi) pairs [rad], lo in [−π, π), hi − lo the arc's length; the two
+/// pieces ArcSet keeps of an arc through ±π are joined into one arc with hi > π. Arcs of
+/// rounding-error length (≤ 1e-9 rad, the measures' "single angle") are left out.
+std::vector<std::pair<double, double>> arcs_of(const ftk::ArcSet& set) {
+  std::vector<std::pair<double, double>> arcs;
+  if (set.is_full()) return {{-ftk::kPi, ftk::kPi}};
+  for (const auto& arc : set.arcs())
+    if (arc.second - arc.first > 1e-9) arcs.push_back(arc);
+  if (arcs.size() >= 2 && arcs.front().first == -ftk::kPi && arcs.back().second == ftk::kPi) {
+    arcs.back().second = arcs.front().second + ftk::kTwoPi;
+    arcs.erase(arcs.begin());
+  }
+  return arcs;
+}
+
+std::optional<double> finite_or_none(double x) {
+  return std::isfinite(x) ? std::optional(x) : std::nullopt;
+}
+
+// ---- Robot ---------------------------------------------------------------------------------
+
+ftk::DhTable checked(ftk::DhTable table) {
+  const ftk::Model<> model(table);  // validates: at least one joint, finite values, limits
+  static_cast<void>(model);
+  return table;
+}
+
+ftk::DhTable from_table(nb::handle alpha_deg, nb::handle a, nb::handle d, nb::handle theta_deg,
+                        nb::handle offset_deg, nb::handle min_deg, nb::handle max_deg,
+                        const std::optional<std::string>& task, const std::string& convention,
+                        nb::handle base, nb::handle tool) {
+  const Eigen::VectorXd alpha = vector_arg(alpha_deg, "alpha_deg");
+  const auto column = [&](nb::handle v, const char* name, double fill) {
+    if (v.is_none()) return Eigen::VectorXd::Constant(alpha.size(), fill).eval();
+    Eigen::VectorXd c = vector_arg(v, name);
+    if (c.size() != alpha.size())
+      invalid(std::string(name) + " has " + std::to_string(c.size()) + " entries, alpha_deg " +
+              std::to_string(alpha.size()));
+    return c;
+  };
+  if (alpha.size() == 0) invalid("a robot needs at least one joint (alpha_deg is empty)");
+  if (alpha.size() > ftk::kMaxJoints)
+    invalid("ftk models at most " + std::to_string(ftk::kMaxJoints) + " joints");
+  if (min_deg.is_none() != max_deg.is_none()) invalid("min_deg and max_deg must be given together");
+  const Eigen::VectorXd av = column(a, "a", 0), dv = column(d, "d", 0);
+  const Eigen::VectorXd theta = column(theta_deg, "theta_deg", 0);
+  const Eigen::VectorXd offset = column(offset_deg, "offset_deg", 0);
+  const Eigen::VectorXd lo = column(min_deg, "min_deg", -ftk::kInf);
+  const Eigen::VectorXd hi = column(max_deg, "max_deg", ftk::kInf);
+  ftk::DhTable table;
+  table.task = task_arg(task);
+  table.convention = *convention_arg(convention);
+  if (!base.is_none()) table.base = transform_arg(base, "base");
+  if (!tool.is_none()) table.tool = transform_arg(tool, "tool");
+  for (Eigen::Index i = 0; i < alpha.size(); ++i) {
+    const std::string joint = "joint " + std::to_string(i + 1);
+    for (double x : {alpha[i], av[i], dv[i], theta[i], offset[i]})
+      if (!std::isfinite(x)) invalid(joint + " has a non-finite DH value");
+    if (std::abs(av[i]) > ftk::kMaxLength || std::abs(dv[i]) > ftk::kMaxLength)
+      invalid(joint + ": |a| and |d| must be at most 1e6 m");
+    // A limit of NaN or ±inf leaves that side unlimited; a joint gives both or neither.
+    const bool has_lo = std::isfinite(lo[i]), has_hi = std::isfinite(hi[i]);
+    if (has_lo != has_hi) invalid(joint + " has one finite limit; give both or neither");
+    if (has_lo && lo[i] > hi[i]) invalid(joint + ": min_deg is greater than max_deg");
+    ftk::DhRow row;
+    row.alpha = ftk::deg_to_rad(alpha[i]);
+    row.a = av[i];
+    row.d = dv[i];
+    row.theta = ftk::deg_to_rad(theta[i]);
+    row.offset = ftk::deg_to_rad(offset[i]);
+    row.lower = has_lo ? ftk::deg_to_rad(lo[i]) : -ftk::kInf;
+    row.upper = has_hi ? ftk::deg_to_rad(hi[i]) : ftk::kInf;
+    table.rows.push_back(row);
+  }
+  return checked(std::move(table));
+}
+
+template <typename Get>
+Eigen::VectorXd row_column(const ftk::DhTable& t, Get get) {
+  Eigen::VectorXd v(t.dof());
+  for (int i = 0; i < t.dof(); ++i) v[i] = get(t.rows[i]);
+  return v;
+}
+
+/// Kinematics at q: the frames, axes and Jacobian (Data of the dynamic model).
+struct Kinematics {
+  explicit Kinematics(const ftk::DhTable& table, const Eigen::VectorXd& q)
+      : model(table), data(model) {
+    ftk::compute_kinematics(model, data, q);
+  }
+  ftk::Model<> model;
+  ftk::Data<> data;
+};
+
+nb::ndarray<nb::numpy, double> frames_of(const ftk::DhTable& table, const Eigen::VectorXd& q) {
+  const Kinematics k(table, q);
+  const std::size_t n = k.data.frames.size();
+  auto* buffer = new double[n * 16];
+  for (std::size_t f = 0; f < n; ++f) {
+    const Matrix4 m = k.data.frames[f].matrix();
+    std::copy(m.data(), m.data() + 16, buffer + 16 * f);
+  }
+  nb::capsule owner(buffer, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  return nb::ndarray<nb::numpy, double>(buffer, {n, 4, 4}, owner);
+}
+
+std::string robot_repr(const ftk::DhTable& t) {
+  std::string s = "Robot(dof=" + std::to_string(t.dof());
+  if (t.task) s += ", task='" + std::string(ftk::to_string(*t.task)) + "'";
+  if (t.convention != ftk::Convention::standard) s += ", convention='modified'";
+  return s + ")";
+}
+
+// ---- measure -------------------------------------------------------------------------------
+
+struct MeasureArgs {
+  std::optional<std::string> task;
+  bool limits = false;
+  int ik_starts = 32;
+  std::uint64_t seed = 1;
+  double locked_step_deg = 1.0;
+  double cond_threshold = 10;
+  bool verify_locked = false;
+  int find_max = 0;
+  bool kinematics_only = false;
+  bool record = false;
+};
+
+ftk::AnalyzeOptions analyze_options(const MeasureArgs& a) {
+  if (a.ik_starts < 0) invalid("ik_starts must be >= 0");
+  if (!(a.locked_step_deg >= 0.01 && a.locked_step_deg <= 45))
+    invalid("locked_step_deg must lie in [0.01, 45]");
+  if (!(a.cond_threshold > 0)) invalid("cond_threshold must be positive");
+  if (a.find_max < 0) invalid("find_max must be >= 0 (0: measure at q)");
+  ftk::AnalyzeOptions o;  // as ftk_analyze's Cli::options
+  o.task = task_arg(a.task);
+  o.measure = !a.kinematics_only;
+  o.seed = a.seed;
+  o.find_max = a.find_max;
+  o.size.verify_locked = a.verify_locked;
+  o.size.limits = a.limits;
+  o.size.manifolds.ik_starts = a.ik_starts;
+  o.size.manifolds.seed = a.seed;
+  o.size.manifolds.trace.cond_threshold = a.cond_threshold;
+  o.size.manifolds.trace.record_samples = a.record;
+  o.size.locked.step = ftk::deg_to_rad(a.locked_step_deg);
+  o.size.locked.seed = a.seed;
+  o.size.eq7.seed = a.seed;
+  return o;
+}
+
+ftk::AnalyzeResult run_analyze(const ftk::DhTable& table, nb::handle q, const MeasureArgs& args) {
+  const Eigen::VectorXd qv = configuration_arg(table, q);
+  ftk::AnalyzeOptions options = analyze_options(args);
+  return interruptible([&](ftk::StopFlag stop) {
+    options.stop = stop;
+    return ftk::analyze(table, qv, options);
+  });
+}
+
+// The traced samples and the visited configurations as arrays (ftk_analyze --trace's rows).
+struct Trace {
+  ftk::AnalyzeResult report;
+  MatrixR theta;
+  Eigen::VectorXi manifold, branch, joint;
+  Eigen::VectorXd s, cond;
+  std::vector<std::string> source;
+};
+
+Trace make_trace(ftk::AnalyzeResult report) {
+  Trace t;
+  const int n = report.dof;
+  const ftk::SizeResult* size = report.size ? &*report.size : nullptr;
+  const std::size_t k = size == nullptr
+                            ? 0
+                            : size->traced.samples.size() + size->visited_locked.samples.size() +
+                                  size->visited_eq7.samples.size();
+  t.theta.resize(static_cast<Eigen::Index>(k), n);
+  t.manifold = Eigen::VectorXi::Zero(static_cast<Eigen::Index>(k));
+  t.branch = t.manifold;
+  t.joint = t.manifold;
+  t.s = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(k), std::nan(""));
+  t.cond = t.s;
+  Eigen::Index r = 0;
+  const auto angles = [&](const Eigen::VectorXd& theta) {
+    for (int i = 0; i < n; ++i) t.theta(r, i) = ftk::wrap_angle(theta[i]);
+  };
+  if (size != nullptr) {
+    for (const ftk::TraceSample& x : size->traced.samples) {
+      angles(x.theta);
+      t.manifold[r] = x.manifold + 1;
+      t.branch[r] = x.branch + 1;
+      t.s[r] = x.s;
+      t.cond[r] = x.cond;
+      t.source.emplace_back("traced");
+      ++r;
+    }
+    const auto visits = [&](const ftk::Visits& v, const char* source) {
+      for (const ftk::Visit& x : v.samples) {
+        angles(x.theta);
+        t.cond[r] = x.cond;
+        t.joint[r] = x.joint + 1;
+        t.source.emplace_back(source);
+        ++r;
+      }
+    };
+    visits(size->visited_locked, "locked");
+    visits(size->visited_eq7, "eq7");
+  }
+  t.report = std::move(report);
+  return t;
+}
+
+// ---- design --------------------------------------------------------------------------------
+
+struct Design {
+  ftk::design::BatchDesign batch;
+  std::string backend;
+  ftk::AnalyzeResult report;  // kinematics at the design's configuration, and its size
+};
+
+std::string default_backend(const ftk::DhTable& table, const std::optional<ftk::Task>& task) {
+#ifdef FTK_PYTHON_HAVE_NLOPT
+  const int r = table.dof() - ftk::task_dim(ftk::detail::resolve_task(table, task));
+  if (r >= 2) return "nlopt:neldermead";  // as ftk_design (README, "Benchmarks")
+#else
+  static_cast<void>(table);
+  static_cast<void>(task);
+#endif
+  return "coordinate";
+}
+
+ftk::design::DesignBackend backend_of(const std::string& name) {
+  if (name == "coordinate") return ftk::design::coordinate_backend();
+#ifdef FTK_PYTHON_HAVE_NLOPT
+  if (name.rfind("nlopt:", 0) == 0)
+    return ftk::design::make_backend(ftk::design::parse_backend(name));
+  invalid("unknown backend '" + name +
+          "' (expected auto, coordinate or nlopt:bobyqa|cobyla|neldermead|sbplx|direct|crs2)");
+#else
+  if (name.rfind("nlopt:", 0) == 0)
+    invalid("backend '" + name +
+            "': this ftk package was built without NLopt (FTK_PYTHON_WITH_NLOPT=ON)");
+  invalid("unknown backend '" + name + "' (expected auto or coordinate)");
+#endif
+}
+
+std::vector<Design> run_design(const ftk::DhTable& baseline, const std::optional<std::string>& task,
+                               int restarts, std::optional<int> restart, std::uint64_t seed,
+                               int threads, long max_evaluations, int max_sweeps, double time_limit,
+                               double tolerance, double beta, double max_length,
+                               const std::vector<std::string>& free,
+                               const std::vector<std::string>& fix, const std::string& measure,
+                               int ik_starts, double snap, bool limits, std::string backend,
+                               bool pattern_move) {
+  if (restarts < 1) invalid("restarts must be >= 1");
+  if (restart && (*restart < 1 || *restart > restarts)) invalid("restart must lie in 1..restarts");
+  if (threads < 1) invalid("threads must be >= 1");
+  if (max_evaluations < 1 || max_sweeps < 1) invalid("max_evaluations and max_sweeps must be >= 1");
+  if (!(time_limit >= 0)) invalid("time_limit must be >= 0 (0: none)");
+  if (!(tolerance >= 0 && tolerance <= 0.5)) invalid("tolerance must lie in [0, 0.5]");
+  if (!(beta >= 1e-6 && beta <= 10)) invalid("beta must lie in [1e-6, 10]");
+  if (ik_starts < 0) invalid("ik_starts must be >= 0");
+  if (!(snap >= 0)) invalid("snap must be >= 0 (0: full precision)");
+  ftk::design::RunOptions r;  // as ftk_design's Cli::run_options
+  r.task = task_arg(task);
+  ftk::design::DesignSpace space(baseline.dof(), max_length);
+  bool a = false, d = false, alpha = false;
+  for (const std::string& k : free) {
+    if (k == "a")
+      a = true;
+    else if (k == "d")
+      d = true;
+    else if (k == "alpha")
+      alpha = true;
+    else
+      invalid("free: unknown kind '" + k + "' (expected a, d or alpha)");
+  }
+  space.set_free_kinds(a, d, alpha);
+  for (const std::string& f : fix) space.fix(f);
+  if (space.free_count() == 0) invalid("free/fix leave no parameter to change");
+  r.space = space;
+  ftk::design::DesignOptions& o = r.design;
+  o.seed = seed;
+  o.time_limit = time_limit;
+  o.max_evaluations = max_evaluations;
+  o.max_sweeps = max_sweeps;
+  o.tolerance = tolerance;
+  o.beta_initial = beta;
+  o.snap = snap;
+  o.pattern_move = pattern_move;
+  if (measure == "eq7")
+    o.measure.method = ftk::SizeMethod::eq7;
+  else if (measure == "locked")
+    o.measure.method = ftk::SizeMethod::locked;
+  else if (measure == "union")
+    o.measure.method = ftk::SizeMethod::standard;
+  else
+    invalid("measure: unknown '" + measure + "' (expected eq7, locked or union)");
+  o.measure.manifolds.ik_starts = ik_starts;
+  o.measure.manifolds.seed = seed;
+  o.measure.limits = limits;
+  r.batch.restarts = restart ? 1 : restarts;
+  r.batch.first = restart ? *restart - 1 : 0;
+  r.batch.threads = threads;
+  if (backend == "auto") backend = default_backend(baseline, r.task);
+  r.backend = backend_of(backend);
+  std::vector<ftk::design::BatchDesign> designs = interruptible([&](ftk::StopFlag stop) {
+    r.design.stop = stop;
+    return ftk::design::run(baseline, r);
+  });
+  std::vector<Design> out;
+  for (ftk::design::BatchDesign& b : designs) {
+    Design x;
+    x.backend = backend;
+    const ftk::DhTable& t = b.result.table;
+    if (t.dof() == baseline.dof()) {
+      ftk::AnalyzeOptions kin;
+      kin.task = t.task;
+      kin.measure = false;
+      x.report = ftk::analyze(t, t.configuration(), kin);
+      if (b.result.measured) x.report.size = b.result.report;
+    }
+    x.batch = std::move(b);
+    out.push_back(std::move(x));
+  }
+  return out;
+}
+
+// ---- docs ----------------------------------------------------------------------------------
+
+constexpr const char* kModuleDoc =
+    "The compiled core of ftk: design of optimally fault-tolerant redundant manipulators.\n\n"
+    "Use the package `ftk` (which re-exports this module): angles are radians and lengths\n"
+    "metres in every array, degrees only in arguments named `..._deg`.";
+
+constexpr const char* kMeasureDoc =
+    "Measures the robot at the configuration q [rad] (default: the table's theta column): the\n"
+    "tool pose, the singular values of the task Jacobian and the size of the self-motion\n"
+    "manifolds of that location (docs/theory.md §1, §3), as `ftk_analyze --dh FILE` does.\n\n"
+    "task: 'position', 'pose', 'orientation' or 'planar' (default: the table's '# task:' line,\n"
+    "else pose). limits: apply the joint limits (the optimum becomes the sum of the limit\n"
+    "widths). ik_starts: random IK starts looking for further manifolds of the location.\n"
+    "seed: of every random choice (same input and seed: same result). locked_step_deg: grid of\n"
+    "the locked-joint sweep. cond_threshold: for frac_cond_below. verify_locked: redundancy 1,\n"
+    "also run the locked-joint measure (size_locked). find_max > 0: measure instead the largest\n"
+    "location reached by driving that many seeded random configurations to a singularity.\n"
+    "kinematics_only: the pose and singular values only (the size figures are None).\n\n"
+    "Releases the GIL; Ctrl-C stops it and raises KeyboardInterrupt. Returns a Report.";
+
+constexpr const char* kTraceDoc =
+    "Measures like measure() and keeps the configurations the measure visited, as\n"
+    "`ftk_analyze --trace FILE` writes them: the tracer's samples (redundancy 1) and the\n"
+    "locked-joint sweep's and eq. 7's configurations (redundancy >= 2). Returns a Trace, whose\n"
+    "arrays have one entry per row and whose `report` is the measure's Report.";
+
+constexpr const char* kDesignDoc =
+    "Designs fault-tolerant variants of the baseline (docs/theory.md §3.7), as\n"
+    "`ftk_design --dh FILE` does: `restarts` seeded runs (restart 1 from the table's\n"
+    "configuration, the others from random ones), each driving the arm to a singularity and\n"
+    "changing its DH parameters a, d, alpha until the size reaches n*2*pi or a budget ends.\n\n"
+    "restart=K: run only restart K of the batch. threads: worker threads (the designs do not\n"
+    "depend on it). max_evaluations, max_sweeps, time_limit [s per restart, 0: none]: budgets.\n"
+    "tolerance: optimal when size >= (1 - tolerance) * optimum. beta: initial relative step.\n"
+    "max_length: bound on |a|, |d| [m]. free: which kinds may change (a, d, alpha); fix: entries\n"
+    "kept, e.g. ['alpha_1', 'd_4']. measure: the objective for redundancy >= 2 (eq7, locked,\n"
+    "union). ik_starts: per evaluation (redundancy 1). snap: grid of the written a, d [m] and\n"
+    "alpha [deg] (0: full precision). limits: apply the joint limits. backend: 'auto' (as\n"
+    "ftk_design: Nelder-Mead for redundancy >= 2 where built with NLopt, else coordinate),\n"
+    "'coordinate' (Algorithm 1) or 'nlopt:NAME'. pattern_move: ftk's pattern move after a\n"
+    "sweep that gained.\n\n"
+    "Releases the GIL; Ctrl-C stops it and raises KeyboardInterrupt. Returns a list of Design,\n"
+    "one per restart that ran (near-duplicates once), ordered by restart.";
+
+}  // namespace
+
+NB_MODULE(_ftk, m) {
+  m.doc() = kModuleDoc;
+  m.attr("__version__") = FTK_VERSION_STRING;
+#ifdef FTK_PYTHON_HAVE_URDF
+  m.attr("HAVE_URDF") = true;
+#else
+  m.attr("HAVE_URDF") = false;
+#endif
+#ifdef FTK_PYTHON_HAVE_NLOPT
+  m.attr("HAVE_NLOPT") = true;
+#else
+  m.attr("HAVE_NLOPT") = false;
+#endif
+
+  g_parse_error = PyErr_NewExceptionWithDoc(
+      "ftk.ParseError",
+      "A file could not be read or is malformed. str() reads like a compiler diagnostic,\n"
+      "'arm.csv:5:6: error: ...'; the attributes file, line (1-based; 0: the whole file),\n"
+      "column (1-based; 0: unknown) and reason carry its parts.",
+      PyExc_ValueError, nullptr);
+  g_invalid_argument = PyErr_NewExceptionWithDoc(
+      "ftk.InvalidArgument",
+      "An argument that can never be valid (wrong size, non-finite value, unknown name).",
+      PyExc_ValueError, nullptr);
+  m.attr("ParseError") = nb::handle(g_parse_error);
+  m.attr("InvalidArgument") = nb::handle(g_invalid_argument);
+  nb::register_exception_translator(translate_exception);
+
+  nb::class_<ftk::DhTable>(m, "Robot",
+                           "A serial arm of revolute joints as standard (or modified) DH rows\n"
+                           "(docs/theory.md §2): immutable; make one with from_dh, from_urdf or\n"
+                           "from_table. Angles in the arrays are radians, lengths metres.")
+      .def_static(
+          "from_dh",
+          [](const std::filesystem::path& path, const std::optional<std::string>& convention) {
+            ftk::DhTable t = ftk::io::read_dh_csv(path.string());
+            if (const auto c = convention_arg(convention)) t.convention = *c;
+            return checked(std::move(t));
+          },
+          "path"_a, "convention"_a = nb::none(),
+          "Reads a DH CSV file (docs/theory.md §5). convention ('standard' or 'modified')\n"
+          "overrides the file's '# convention:' line. Raises ParseError (file, line, column)\n"
+          "for a malformed file.")
+      .def_static(
+          "from_dh_text",
+          [](const std::string& text, const std::string& file) {
+            return checked(ftk::io::parse_dh_csv(text, file));
+          },
+          "text"_a, "file"_a = "<text>", "Parses DH CSV text; `file` names it in a ParseError.")
+      .def_static(
+          "from_urdf",
+          [](const std::filesystem::path& path, const std::optional<std::string>& base,
+             const std::optional<std::string>& tip) -> ftk::DhTable {
+#ifdef FTK_PYTHON_HAVE_URDF
+            return checked(
+                ftk::urdf::load_dh_table(path.string(), base.value_or(""), tip.value_or("")));
+#else
+            static_cast<void>(path);
+            static_cast<void>(base);
+            static_cast<void>(tip);
+            throw std::runtime_error(
+                "Robot.from_urdf: this ftk package was built without urdfdom "
+                "(Debian: liburdfdom-dev)");
+#endif
+          },
+          "path"_a, "base"_a = nb::none(), "tip"_a = nb::none(),
+          "The exact standard-DH table of the chain from link `base` (default: the root) to\n"
+          "link `tip` (default: the one end of the arm) of a URDF file; its configuration is\n"
+          "the URDF zero, its limits the URDF's. Needs a build with urdfdom (HAVE_URDF).")
+      .def_static("from_table", &from_table, "alpha_deg"_a, "a"_a, "d"_a,
+                  "theta_deg"_a = nb::none(), nb::kw_only(), "offset_deg"_a = nb::none(),
+                  "min_deg"_a = nb::none(), "max_deg"_a = nb::none(), "task"_a = nb::none(),
+                  "convention"_a = "standard", "base"_a = nb::none(), "tool"_a = nb::none(),
+                  "A robot from its DH columns, one entry per joint: twist alpha [deg], length\n"
+                  "a [m], offset d [m], the configuration theta [deg] (default 0), and optionally\n"
+                  "angle offsets (DH angle = q + offset), joint limits min/max [deg] (NaN: that\n"
+                  "joint unlimited), the task, the convention and base/tool 4x4 transforms.")
+      .def_prop_ro("dof", &ftk::DhTable::dof, "The number of joints n.")
+      .def_prop_ro("configuration", &ftk::DhTable::configuration,
+                   "The table's theta column: the configuration it stands at [rad], shape (n,).")
+      .def_prop_ro(
+          "alpha",
+          [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.alpha; }); },
+          "DH twists [rad], shape (n,).")
+      .def_prop_ro(
+          "a", [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.a; }); },
+          "DH lengths [m], shape (n,).")
+      .def_prop_ro(
+          "d", [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.d; }); },
+          "DH offsets along z [m], shape (n,).")
+      .def_prop_ro(
+          "offset",
+          [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.offset; }); },
+          "Angle offsets [rad] (DH angle = q + offset), shape (n,).")
+      .def_prop_ro(
+          "lower",
+          [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.lower; }); },
+          "Lower joint limits [rad] (-inf: unlimited), shape (n,).")
+      .def_prop_ro(
+          "upper",
+          [](const ftk::DhTable& t) { return row_column(t, [](auto& r) { return r.upper; }); },
+          "Upper joint limits [rad] (inf: unlimited), shape (n,).")
+      .def_prop_ro("has_limits", &ftk::DhTable::has_limits, "Whether any joint is limited.")
+      .def_prop_ro(
+          "task",
+          [](const ftk::DhTable& t) -> std::optional<std::string> {
+            if (!t.task) return std::nullopt;
+            return std::string(ftk::to_string(*t.task));
+          },
+          "The file's '# task:' (None: not given; the measures then use pose).")
+      .def_prop_ro(
+          "convention",
+          [](const ftk::DhTable& t) { return std::string(ftk::to_string(t.convention)); },
+          "'standard' or 'modified' DH.")
+      .def_prop_ro(
+          "base", [](const ftk::DhTable& t) { return matrix_of(t.base); },
+          "The base placement, a 4x4 transform.")
+      .def_prop_ro(
+          "tool", [](const ftk::DhTable& t) { return matrix_of(t.tool); },
+          "The tool placement on the last frame, a 4x4 transform.")
+      .def(
+          "fk",
+          [](const ftk::DhTable& t, nb::handle q) {
+            return matrix_of(Kinematics(t, configuration_arg(t, q)).data.tool);
+          },
+          "q"_a = nb::none(),
+          "The tool pose at q [rad] (default: the configuration), a 4x4 transform in the base\n"
+          "frame: base * T_1 ... T_n * tool.")
+      .def(
+          "frames",
+          [](const ftk::DhTable& t, nb::handle q) { return frames_of(t, configuration_arg(t, q)); },
+          "q"_a = nb::none(),
+          "The frames base, base*T_1, ..., base*T_1...T_n at q (without the tool), shape\n"
+          "(n+1, 4, 4).")
+      .def(
+          "joint_axes",
+          [](const ftk::DhTable& t, nb::handle q) {
+            const Kinematics k(t, configuration_arg(t, q));
+            return std::make_pair(MatrixR(k.data.axes.transpose()),
+                                  MatrixR(k.data.origins.transpose()));
+          },
+          "q"_a = nb::none(),
+          "(axes, origins) at q: row i of each, shape (n, 3), is joint i's unit axis and a\n"
+          "point on it, in the base frame.")
+      .def(
+          "jacobian",
+          [](const ftk::DhTable& t, nb::handle q, const std::optional<std::string>& task) {
+            const Kinematics k(t, configuration_arg(t, q));
+            const ftk::Task tk = ftk::detail::resolve_task(t, task_arg(task));
+            const ftk::TaskShape& s = ftk::task_shape(tk);
+            return MatrixR(k.data.J.middleRows(s.first_row, s.m));
+          },
+          "q"_a = nb::none(), "task"_a = nb::none(),
+          "The task rows of the geometric Jacobian at q in the base frame (docs/theory.md\n"
+          "(2.5)), shape (m, n): position rows 0-2 (linear), pose 0-5 (linear then angular),\n"
+          "orientation the angular rows, planar linear x, y. task default: the table's, else\n"
+          "pose.")
+      .def(
+          "with_configuration",
+          [](const ftk::DhTable& t, nb::handle q) {
+            ftk::DhTable c = t;
+            const Eigen::VectorXd v = configuration_arg(t, q);
+            for (int i = 0; i < c.dof(); ++i) c.rows[i].theta = v[i];
+            return c;
+          },
+          "q"_a, "The same robot standing at q [rad].")
+      .def(
+          "to_dh_csv",
+          [](const ftk::DhTable& t, const std::string& comment) {
+            return ftk::io::format_dh_csv(t, comment);
+          },
+          "comment"_a = "",
+          "The robot as DH CSV text (round-trip precision: from_dh_text reads it back to the\n"
+          "same doubles), with `comment` as leading '#' lines.")
+      .def(
+          "write_dh",
+          [](const ftk::DhTable& t, const std::filesystem::path& path, const std::string& comment) {
+            ftk::io::write_file_atomically(path.string(), ftk::io::format_dh_csv(t, comment));
+          },
+          "path"_a, "comment"_a = "",
+          "Writes to_dh_csv(comment) to path atomically (all or nothing).")
+      .def("__repr__", &robot_repr);
+
+  nb::class_<ftk::AnalyzeResult>(
+      m, "Report",
+      "What measure() found at one configuration: the kinematics (always) and the size of the\n"
+      "self-motion manifolds (None where not measured: kinematics_only). Sizes and ranges in\n"
+      "radians, the optimum n*2*pi (or the sum of the limit widths with limits).")
+      .def_prop_ro(
+          "task", [](const ftk::AnalyzeResult& r) { return std::string(ftk::to_string(r.task)); },
+          "The task space measured.")
+      .def_ro("dof", &ftk::AnalyzeResult::dof, "The number of joints n.")
+      .def_ro("redundancy", &ftk::AnalyzeResult::redundancy,
+              "n - m; at most 0 the manifolds are isolated points.")
+      .def_ro("q", &ftk::AnalyzeResult::q, "The configuration measured [rad], shape (n,).")
+      .def_prop_ro(
+          "tool", [](const ftk::AnalyzeResult& r) { return matrix_of(r.tool); },
+          "The tool pose at q, 4x4.")
+      .def_ro("sigma", &ftk::AnalyzeResult::sigma,
+              "Singular values of the task Jacobian at q, descending, shape (min(m, n),).")
+      .def_prop_ro(
+          "measured", [](const ftk::AnalyzeResult& r) { return r.size.has_value(); },
+          "Whether the size was measured (False: kinematics_only).")
+      .def_prop_ro(
+          "size",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->size) : std::nullopt;
+          },
+          "The size: the sum of the ranges [rad].")
+      .def_prop_ro(
+          "ranges",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->ranges) : std::nullopt;
+          },
+          "|A_i| per joint [rad], the part of joint i's circle the manifolds cover, shape (n,).")
+      .def_prop_ro(
+          "arcs",
+          [](const ftk::AnalyzeResult& r) {
+            std::optional<std::vector<std::vector<std::pair<double, double>>>> out;
+            if (!r.size) return out;
+            out.emplace();
+            for (const ftk::ArcSet& s : r.size->sets) out->push_back(arcs_of(s));
+            return out;
+          },
+          "Per joint, the covered arcs A_i as (lo, hi) pairs [rad], sorted: lo in [-pi, pi),\n"
+          "hi - lo the arc's length (hi > pi for an arc through +-pi; (-pi, pi) the full\n"
+          "circle). Their lengths add up to ranges[i]; arcs shorter than 1e-9 rad are left out.")
+      .def_prop_ro(
+          "optimal_size",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->optimal_size) : std::nullopt;
+          },
+          "The optimum: n*2*pi, or the sum of the limit widths with limits.")
+      .def_prop_ro(
+          "fraction",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->fraction()) : std::nullopt;
+          },
+          "size / optimal_size.")
+      .def_prop_ro(
+          "limits", [](const ftk::AnalyzeResult& r) { return r.size ? r.size->limits : false; },
+          "Whether the joint limits were applied.")
+      .def_prop_ro(
+          "manifolds",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->manifolds) : std::nullopt;
+          },
+          "Self-motion manifolds found through the location.")
+      .def_prop_ro(
+          "singular_points",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->singular_points) : std::nullopt;
+          },
+          "Singular points met on them (redundancy 1).")
+      .def_prop_ro(
+          "singular_configurations",
+          [](const ftk::AnalyzeResult& r) {
+            const auto& points =
+                r.size ? r.size->traced.singular_points : std::vector<ftk::SingularPoint>{};
+            MatrixR m(static_cast<Eigen::Index>(points.size()), r.dof);
+            for (std::size_t k = 0; k < points.size(); ++k)
+              for (int i = 0; i < r.dof; ++i)
+                m(static_cast<Eigen::Index>(k), i) = ftk::wrap_angle(points[k].theta[i]);
+            return m;
+          },
+          "The singular points the tracer met [rad, wrapped to (-pi, pi]], shape (k, n).")
+      .def_prop_ro(
+          "min_cond",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? finite_or_none(r.size->min_cond) : std::nullopt;
+          },
+          "The smallest condition number met on the manifolds (None: no regular point).")
+      .def_prop_ro(
+          "min_cond_theta",
+          [](const ftk::AnalyzeResult& r) -> std::optional<Eigen::VectorXd> {
+            if (!r.size || !std::isfinite(r.size->min_cond)) return std::nullopt;
+            return r.size->min_cond_theta;
+          },
+          "Where min_cond was met [rad], shape (n,).")
+      .def_prop_ro(
+          "frac_cond_below",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? r.size->frac_cond_below : std::nullopt;
+          },
+          "Redundancy 1: the share of traced arc length with cond < cond_threshold; >= 2: the\n"
+          "share of the regular configurations visited (None: nothing regular visited).")
+      .def_prop_ro(
+          "complete", [](const ftk::AnalyzeResult& r) { return r.size ? r.size->complete : true; },
+          "False when a budget cut the measure short (the size is then a lower bound).")
+      .def_ro("interrupted", &ftk::AnalyzeResult::interrupted,
+              "A stop ended the work early (never True for a result returned to Python: Ctrl-C\n"
+              "raises KeyboardInterrupt instead).")
+      .def_ro("outside_limits", &ftk::AnalyzeResult::outside_limits,
+              "The limits apply and q lies outside them.")
+      .def_prop_ro(
+          "size_locked",
+          [](const ftk::AnalyzeResult& r) { return r.size ? r.size->size_locked : std::nullopt; },
+          "The locked-joint measure (redundancy >= 2, or verify_locked; else None).")
+      .def_prop_ro(
+          "ranges_locked",
+          [](const ftk::AnalyzeResult& r) -> std::optional<Eigen::VectorXd> {
+            if (!r.size || !r.size->size_locked) return std::nullopt;
+            return r.size->ranges_locked;
+          },
+          "Its per-joint ranges [rad], shape (n,).")
+      .def_prop_ro(
+          "size_eq7",
+          [](const ftk::AnalyzeResult& r) { return r.size ? r.size->size_eq7 : std::nullopt; },
+          "The eq. 7 estimate (redundancy >= 2; else None).")
+      .def_prop_ro(
+          "ranges_eq7",
+          [](const ftk::AnalyzeResult& r) -> std::optional<Eigen::VectorXd> {
+            if (!r.size || !r.size->size_eq7) return std::nullopt;
+            return r.size->ranges_eq7;
+          },
+          "Its per-joint ranges [rad], shape (n,).")
+      .def("__repr__", [](const ftk::AnalyzeResult& r) {
+        std::string s = "Report(task='" + std::string(ftk::to_string(r.task)) +
+                        "', dof=" + std::to_string(r.dof);
+        if (r.size)
+          s += ", size=" + ftk::io::format_double(r.size->size) +
+               ", optimal_size=" + ftk::io::format_double(r.size->optimal_size) +
+               ", manifolds=" + std::to_string(r.size->manifolds);
+        return s + ")";
+      });
+
+  nb::class_<Trace>(m, "Trace",
+                    "The configurations a measure visited, one row each (ftk_analyze --trace):\n"
+                    "first the tracer's samples in the order traced, then the locked-joint\n"
+                    "sweep's, then eq. 7's.")
+      .def_ro("report", &Trace::report, "The measure's Report.")
+      .def_ro("theta", &Trace::theta,
+              "Configurations [rad, each angle wrapped to (-pi, pi]], shape (k, n), float64.")
+      .def_ro("manifold", &Trace::manifold,
+              "Traced rows: the manifold, 1..report.manifolds; 0 on other rows. (k,) int32.")
+      .def_ro("branch", &Trace::branch,
+              "Traced rows: the branch, 1..; 0 on other rows. (k,) int32.")
+      .def_ro("s", &Trace::s,
+              "Traced rows: arc length along the branch in joint space [rad]; NaN on other\n"
+              "rows. (k,) float64.")
+      .def_ro("cond", &Trace::cond,
+              "The condition number of the task Jacobian there; inf where it is singular.\n"
+              "(k,) float64.")
+      .def_ro("joint", &Trace::joint,
+              "locked rows: the joint held; eq7 rows: the joint walked (1-based; 0: a start or\n"
+              "a traced row). (k,) int32.")
+      .def_prop_ro(
+          "source",
+          [](const Trace& t) { return numpy().attr("array")(t.source, "dtype"_a = "<U6"); },
+          "'traced', 'locked' or 'eq7' per row, (k,) str.")
+      .def("__len__", [](const Trace& t) { return static_cast<std::size_t>(t.theta.rows()); });
+
+  nb::class_<ftk::FindSingularityResult>(
+      m, "Singularity", "Where find_singularity() drove the arm, and how the drive ended.")
+      .def_ro("q", &ftk::FindSingularityResult::q,
+              "The configuration reached [rad, wrapped to (-pi, pi]], shape (n,).")
+      .def_prop_ro("converged", &ftk::FindSingularityResult::converged,
+                   "Whether sigma fell below the tolerance.")
+      .def_prop_ro(
+          "status",
+          [](const ftk::FindSingularityResult& r) {
+            switch (r.drive.status) {
+              case ftk::SingularityStatus::converged:
+                return "converged";
+              case ftk::SingularityStatus::max_iterations:
+                return "max-iterations";
+              case ftk::SingularityStatus::stalled:
+                return "stalled";
+              case ftk::SingularityStatus::invalid:
+                break;
+            }
+            return "invalid";
+          },
+          "'converged', 'max-iterations', 'stalled' or 'invalid'.")
+      .def_prop_ro("iterations",
+                   [](const ftk::FindSingularityResult& r) { return r.drive.iterations; })
+      .def_prop_ro(
+          "rank_deficiency",
+          [](const ftk::FindSingularityResult& r) { return r.drive.rank_deficiency; },
+          "How many sigma are <= tolerance * sigma_1 at q.")
+      .def_prop_ro(
+          "sigma_ratio", [](const ftk::FindSingularityResult& r) { return r.drive.sigma_ratio; },
+          "The rank-th smallest sigma over sigma_1 at q.");
+
+  nb::class_<Design>(m, "Design",
+                     "One design of design(): the robot found (standing at the singular\n"
+                     "configuration measured) and its figures, as a row of ftk_design.")
+      .def_prop_ro(
+          "design", [](const Design& d) { return d.batch.restart + 1; },
+          "Its number: restart K of the batch (1-based).")
+      .def_prop_ro(
+          "seed", [](const Design& d) { return d.batch.seed; }, "The restart's seed.")
+      .def_ro("backend", &Design::backend, "'coordinate' or 'nlopt:NAME'.")
+      .def_prop_ro(
+          "status",
+          [](const Design& d) {
+            return std::string(ftk::design::to_string(d.batch.result.status));
+          },
+          "'optimal', 'budget', 'no-improvement', 'interrupted', 'failed' or 'not-redundant'.")
+      .def_prop_ro(
+          "robot",
+          [](const Design& d) -> std::optional<ftk::DhTable> {
+            if (d.batch.result.table.dof() == 0) return std::nullopt;
+            return d.batch.result.table;
+          },
+          "The design (its configuration: the singular configuration measured; None when\n"
+          "not-redundant).")
+      .def_prop_ro(
+          "size",
+          [](const Design& d) {
+            return d.batch.result.measured ? std::optional(d.batch.result.size) : std::nullopt;
+          },
+          "Its size [rad], as measure() gives it for robot (None: no design was measured).")
+      .def_prop_ro(
+          "optimal_size", [](const Design& d) { return d.batch.result.optimal_size; },
+          "n*2*pi, or the sum of the limit widths with limits.")
+      .def_prop_ro(
+          "fraction",
+          [](const Design& d) {
+            return d.batch.result.measured ? std::optional(d.batch.result.fraction())
+                                           : std::nullopt;
+          },
+          "size / optimal_size.")
+      .def_prop_ro(
+          "objective",
+          [](const Design& d) {
+            return d.batch.result.measured ? std::optional(d.batch.result.objective) : std::nullopt;
+          },
+          "What the backend maximized (redundancy >= 2 by default: the eq. 7 estimate).")
+      .def_prop_ro("evaluations", [](const Design& d) { return d.batch.result.evaluations; })
+      .def_prop_ro("sweeps", [](const Design& d) { return d.batch.result.sweeps; })
+      .def_prop_ro(
+          "seconds", [](const Design& d) { return d.batch.result.seconds; },
+          "Wall time of the restart [s].")
+      .def_prop_ro(
+          "confirmed", [](const Design& d) { return d.batch.result.confirmed; },
+          "The locked-joint measure agreed with an optimal size.")
+      .def_prop_ro(
+          "measured", [](const Design& d) { return d.batch.result.measured; },
+          "Some design was measured (False: size and report are no figures).")
+      .def_prop_ro(
+          "report",
+          [](const Design& d) -> std::optional<ftk::AnalyzeResult> {
+            if (d.batch.result.table.dof() == 0) return std::nullopt;
+            return d.report;
+          },
+          "The design's Report at its configuration: kinematics, ranges, arcs (None when\n"
+          "not-redundant).")
+      .def("__repr__", [](const Design& d) {
+        return "Design(design=" + std::to_string(d.batch.restart + 1) + ", status='" +
+               ftk::design::to_string(d.batch.result.status) + "', size=" +
+               (d.batch.result.measured ? ftk::io::format_double(d.batch.result.size) : "None") +
+               ", optimal_size=" + ftk::io::format_double(d.batch.result.optimal_size) + ")";
+      });
+
+  m.def(
+      "measure",
+      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task,
+         bool limits, int ik_starts, std::uint64_t seed, double locked_step_deg,
+         double cond_threshold, bool verify_locked, int find_max, bool kinematics_only) {
+        return run_analyze(robot, q,
+                           {task, limits, ik_starts, seed, locked_step_deg, cond_threshold,
+                            verify_locked, find_max, kinematics_only, false});
+      },
+      "robot"_a, "q"_a = nb::none(), nb::kw_only(), "task"_a = nb::none(), "limits"_a = false,
+      "ik_starts"_a = 32, "seed"_a = 1, "locked_step_deg"_a = 1.0, "cond_threshold"_a = 10.0,
+      "verify_locked"_a = false, "find_max"_a = 0, "kinematics_only"_a = false, kMeasureDoc);
+
+  m.def(
+      "trace",
+      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task,
+         bool limits, int ik_starts, std::uint64_t seed, double locked_step_deg,
+         double cond_threshold, bool verify_locked) {
+        return make_trace(run_analyze(robot, q,
+                                      {task, limits, ik_starts, seed, locked_step_deg,
+                                       cond_threshold, verify_locked, 0, false, true}));
+      },
+      "robot"_a, "q"_a = nb::none(), nb::kw_only(), "task"_a = nb::none(), "limits"_a = false,
+      "ik_starts"_a = 32, "seed"_a = 1, "locked_step_deg"_a = 1.0, "cond_threshold"_a = 10.0,
+      "verify_locked"_a = false, kTraceDoc);
+
+  m.def(
+      "find_singularity",
+      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task, int rank,
+         double tolerance, int max_iterations, double max_step) {
+        const Eigen::VectorXd qv = configuration_arg(robot, q);
+        if (rank < 1) invalid("rank must be >= 1");
+        if (!(tolerance > 0)) invalid("tolerance must be positive");
+        if (max_iterations < 1) invalid("max_iterations must be >= 1");
+        if (!(max_step > 0)) invalid("max_step must be positive");
+        ftk::AnalyzeOptions o;
+        o.task = task_arg(task);
+        o.singular.rank = rank;
+        o.singular.tolerance = tolerance;
+        o.singular.max_iterations = max_iterations;
+        o.singular.max_step = max_step;
+        return interruptible([&](ftk::StopFlag) { return ftk::find_singularity(robot, qv, o); });
+      },
+      "robot"_a, "q"_a = nb::none(), nb::kw_only(), "task"_a = nb::none(), "rank"_a = 1,
+      "tolerance"_a = 1e-10, "max_iterations"_a = 200, "max_step"_a = 0.5,
+      "Drives the arm from q [rad] (default: the configuration) to a singular configuration of\n"
+      "its task Jacobian (docs/theory.md §3.1): `rank` singular values below tolerance *\n"
+      "sigma_1. Returns a Singularity; robot.with_configuration(result.q) stands there.");
+
+  m.def("design", &run_design, "robot"_a, nb::kw_only(), "task"_a = nb::none(), "restarts"_a = 1,
+        "restart"_a = nb::none(), "seed"_a = 1, "threads"_a = 1, "max_evaluations"_a = 20000,
+        "max_sweeps"_a = 400, "time_limit"_a = 0.0, "tolerance"_a = 1e-3, "beta"_a = 0.2,
+        "max_length"_a = 2.0, "free"_a = std::vector<std::string>{"a", "d", "alpha"},
+        "fix"_a = std::vector<std::string>{}, "measure"_a = "eq7", "ik_starts"_a = 16,
+        "snap"_a = 1e-9, "limits"_a = false, "backend"_a = "auto", "pattern_move"_a = false,
+        kDesignDoc);
+}
