@@ -134,17 +134,17 @@ Eigen::VectorXd vector_arg(nb::handle value, const char* name) {
   nb::object a = numpy().attr("asarray")(value, "dtype"_a = "float64");
   if (nb::cast<int>(a.attr("ndim")) != 1)
     invalid(std::string(name) + " must be a 1-D sequence of numbers, got an array of shape " +
-            nb::cast<std::string>(nb::str(a.attr("shape"))));
+            nb::cast<std::string>(nb::repr(a.attr("shape"))));
   return nb::cast<Eigen::VectorXd>(numpy().attr("ascontiguousarray")(a));
 }
 
 /// A 4x4 homogeneous transform from an array-like, checked to be a rigid motion.
 Eigen::Isometry3d transform_arg(nb::handle value, const char* name) {
   nb::object a = numpy().attr("asarray")(value, "dtype"_a = "float64");
-  if (nb::cast<std::string>(nb::str(a.attr("shape"))) != "(4, 4)")
+  if (nb::cast<std::string>(nb::repr(a.attr("shape"))) != "(4, 4)")
     invalid(std::string(name) + " must be a 4x4 homogeneous transform, got shape " +
-            nb::cast<std::string>(nb::str(a.attr("shape"))));
-  const Matrix4 m = nb::cast<Matrix4>(numpy().attr("ascontiguousarray")(a));
+            nb::cast<std::string>(nb::repr(a.attr("shape"))));
+  const Matrix4 m = nb::cast<MatrixR>(numpy().attr("ascontiguousarray")(a));
   if (!m.allFinite()) invalid(std::string(name) + " has a non-finite entry");
   const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
   if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-9) || R.determinant() < 0 ||
