@@ -50,6 +50,27 @@
 namespace nb = nanobind;
 using namespace nb::literals;
 
+/// An argument taken as any array-like (list, tuple, numpy array) and converted by numpy
+/// (vector_arg, transform_arg); its name in the signatures and stubs is numpy's.
+struct ArrayLike {
+  nb::handle value;
+};
+
+namespace nanobind::detail {
+template <>
+struct type_caster<ArrayLike> {
+  NB_TYPE_CASTER(ArrayLike, const_name("numpy.typing.ArrayLike"))
+  template <typename Flags>
+  bool from_python(handle src, Flags, cleanup_list*) noexcept {
+    value.value = src;
+    return !src.is_none();
+  }
+  static handle from_cpp(const ArrayLike& v, rv_policy, cleanup_list*) noexcept {
+    return v.value.inc_ref();
+  }
+};
+}  // namespace nanobind::detail
+
 namespace {
 
 using Matrix4 = Eigen::Matrix<double, 4, 4, Eigen::RowMajor>;
@@ -127,6 +148,8 @@ auto interruptible(F&& f) {
 
 // ---- arguments ----------------------------------------------------------------------------
 
+using OptionalArray = std::optional<ArrayLike>;
+
 nb::object numpy() { return nb::module_::import_("numpy"); }
 
 /// A 1-D float64 vector from any array-like (list, tuple, numpy array).
@@ -173,9 +196,9 @@ std::optional<ftk::Convention> convention_arg(const std::optional<std::string>& 
 }
 
 /// q, or the table's configuration when q is None; checked against the joint count.
-Eigen::VectorXd configuration_arg(const ftk::DhTable& table, nb::handle q) {
-  if (q.is_none()) return table.configuration();
-  Eigen::VectorXd v = vector_arg(q, "q");
+Eigen::VectorXd configuration_arg(const ftk::DhTable& table, const OptionalArray& q) {
+  if (!q) return table.configuration();
+  Eigen::VectorXd v = vector_arg(q->value, "q");
   if (v.size() != table.dof())
     invalid("q has " + std::to_string(v.size()) + " angles for " + std::to_string(table.dof()) +
             " joints");
@@ -214,14 +237,15 @@ ftk::DhTable checked(ftk::DhTable table) {
   return table;
 }
 
-ftk::DhTable from_table(nb::handle alpha_deg, nb::handle a, nb::handle d, nb::handle theta_deg,
-                        nb::handle offset_deg, nb::handle min_deg, nb::handle max_deg,
+ftk::DhTable from_table(const ArrayLike& alpha_deg, const ArrayLike& a, const ArrayLike& d,
+                        const OptionalArray& theta_deg, const OptionalArray& offset_deg,
+                        const OptionalArray& min_deg, const OptionalArray& max_deg,
                         const std::optional<std::string>& task, const std::string& convention,
-                        nb::handle base, nb::handle tool) {
-  const Eigen::VectorXd alpha = vector_arg(alpha_deg, "alpha_deg");
-  const auto column = [&](nb::handle v, const char* name, double fill) {
-    if (v.is_none()) return Eigen::VectorXd::Constant(alpha.size(), fill).eval();
-    Eigen::VectorXd c = vector_arg(v, name);
+                        const OptionalArray& base, const OptionalArray& tool) {
+  const Eigen::VectorXd alpha = vector_arg(alpha_deg.value, "alpha_deg");
+  const auto column = [&](const OptionalArray& v, const char* name, double fill) {
+    if (!v) return Eigen::VectorXd::Constant(alpha.size(), fill).eval();
+    Eigen::VectorXd c = vector_arg(v->value, name);
     if (c.size() != alpha.size())
       invalid(std::string(name) + " has " + std::to_string(c.size()) + " entries, alpha_deg " +
               std::to_string(alpha.size()));
@@ -230,8 +254,9 @@ ftk::DhTable from_table(nb::handle alpha_deg, nb::handle a, nb::handle d, nb::ha
   if (alpha.size() == 0) invalid("a robot needs at least one joint (alpha_deg is empty)");
   if (alpha.size() > ftk::kMaxJoints)
     invalid("ftk models at most " + std::to_string(ftk::kMaxJoints) + " joints");
-  if (min_deg.is_none() != max_deg.is_none()) invalid("min_deg and max_deg must be given together");
-  const Eigen::VectorXd av = column(a, "a", 0), dv = column(d, "d", 0);
+  if (min_deg.has_value() != max_deg.has_value())
+    invalid("min_deg and max_deg must be given together");
+  const Eigen::VectorXd av = column(a, "a", 0), dv = column(d, "d", 0);  // never None
   const Eigen::VectorXd theta = column(theta_deg, "theta_deg", 0);
   const Eigen::VectorXd offset = column(offset_deg, "offset_deg", 0);
   const Eigen::VectorXd lo = column(min_deg, "min_deg", -ftk::kInf);
@@ -239,8 +264,8 @@ ftk::DhTable from_table(nb::handle alpha_deg, nb::handle a, nb::handle d, nb::ha
   ftk::DhTable table;
   table.task = task_arg(task);
   table.convention = *convention_arg(convention);
-  if (!base.is_none()) table.base = transform_arg(base, "base");
-  if (!tool.is_none()) table.tool = transform_arg(tool, "tool");
+  if (base) table.base = transform_arg(base->value, "base");
+  if (tool) table.tool = transform_arg(tool->value, "tool");
   for (Eigen::Index i = 0; i < alpha.size(); ++i) {
     const std::string joint = "joint " + std::to_string(i + 1);
     for (double x : {alpha[i], av[i], dv[i], theta[i], offset[i]})
@@ -338,7 +363,8 @@ ftk::AnalyzeOptions analyze_options(const MeasureArgs& a) {
   return o;
 }
 
-ftk::AnalyzeResult run_analyze(const ftk::DhTable& table, nb::handle q, const MeasureArgs& args) {
+ftk::AnalyzeResult run_analyze(const ftk::DhTable& table, const OptionalArray& q,
+                               const MeasureArgs& args) {
   const Eigen::VectorXd qv = configuration_arg(table, q);
   ftk::AnalyzeOptions options = analyze_options(args);
   return interruptible([&](ftk::StopFlag stop) {
@@ -685,7 +711,7 @@ NB_MODULE(_ftk, m) {
           "The tool placement on the last frame, a 4x4 transform.")
       .def(
           "fk",
-          [](const ftk::DhTable& t, nb::handle q) {
+          [](const ftk::DhTable& t, const OptionalArray& q) {
             return matrix_of(Kinematics(t, configuration_arg(t, q)).data.tool);
           },
           "q"_a = nb::none(),
@@ -693,13 +719,15 @@ NB_MODULE(_ftk, m) {
           "frame: base * T_1 ... T_n * tool.")
       .def(
           "frames",
-          [](const ftk::DhTable& t, nb::handle q) { return frames_of(t, configuration_arg(t, q)); },
+          [](const ftk::DhTable& t, const OptionalArray& q) {
+            return frames_of(t, configuration_arg(t, q));
+          },
           "q"_a = nb::none(),
           "The frames base, base*T_1, ..., base*T_1...T_n at q (without the tool), shape\n"
           "(n+1, 4, 4).")
       .def(
           "joint_axes",
-          [](const ftk::DhTable& t, nb::handle q) {
+          [](const ftk::DhTable& t, const OptionalArray& q) {
             const Kinematics k(t, configuration_arg(t, q));
             return std::make_pair(MatrixR(k.data.axes.transpose()),
                                   MatrixR(k.data.origins.transpose()));
@@ -709,7 +737,8 @@ NB_MODULE(_ftk, m) {
           "point on it, in the base frame.")
       .def(
           "jacobian",
-          [](const ftk::DhTable& t, nb::handle q, const std::optional<std::string>& task) {
+          [](const ftk::DhTable& t, const OptionalArray& q,
+             const std::optional<std::string>& task) {
             const Kinematics k(t, configuration_arg(t, q));
             const ftk::Task tk = ftk::detail::resolve_task(t, task_arg(task));
             const ftk::TaskShape& s = ftk::task_shape(tk);
@@ -722,9 +751,9 @@ NB_MODULE(_ftk, m) {
           "pose.")
       .def(
           "with_configuration",
-          [](const ftk::DhTable& t, nb::handle q) {
+          [](const ftk::DhTable& t, const ArrayLike& q) {
             ftk::DhTable c = t;
-            const Eigen::VectorXd v = configuration_arg(t, q);
+            const Eigen::VectorXd v = configuration_arg(t, q);  // required: not None
             for (int i = 0; i < c.dof(); ++i) c.rows[i].theta = v[i];
             return c;
           },
@@ -1020,7 +1049,7 @@ NB_MODULE(_ftk, m) {
 
   m.def(
       "measure",
-      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task,
+      [](const ftk::DhTable& robot, const OptionalArray& q, const std::optional<std::string>& task,
          bool limits, int ik_starts, std::uint64_t seed, double locked_step_deg,
          double cond_threshold, bool verify_locked, int find_max, bool kinematics_only) {
         return run_analyze(robot, q,
@@ -1033,7 +1062,7 @@ NB_MODULE(_ftk, m) {
 
   m.def(
       "trace",
-      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task,
+      [](const ftk::DhTable& robot, const OptionalArray& q, const std::optional<std::string>& task,
          bool limits, int ik_starts, std::uint64_t seed, double locked_step_deg,
          double cond_threshold, bool verify_locked) {
         return make_trace(run_analyze(robot, q,
@@ -1046,8 +1075,8 @@ NB_MODULE(_ftk, m) {
 
   m.def(
       "find_singularity",
-      [](const ftk::DhTable& robot, nb::handle q, const std::optional<std::string>& task, int rank,
-         double tolerance, int max_iterations, double max_step) {
+      [](const ftk::DhTable& robot, const OptionalArray& q, const std::optional<std::string>& task,
+         int rank, double tolerance, int max_iterations, double max_step) {
         const Eigen::VectorXd qv = configuration_arg(robot, q);
         if (rank < 1) invalid("rank must be >= 1");
         if (!(tolerance > 0)) invalid("tolerance must be positive");

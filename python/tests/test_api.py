@@ -262,3 +262,13 @@ def test_calls_release_the_gil(baseline):
         time.sleep(0.001)
     worker.join()
     assert len(ticks) > 100
+
+
+def test_type_stubs_are_installed():
+    import importlib.resources
+
+    files = importlib.resources.files("ftk")
+    assert (files / "py.typed").is_file()
+    stub = (files / "_ftk.pyi").read_text()
+    assert "def measure(" in stub and "class Report" in stub
+    assert "numpy.typing.ArrayLike" in stub  # array-like arguments are typed as such
