@@ -109,3 +109,34 @@ def test_q_and_task_override(baseline):
     assert r.task == "position" and r.redundancy == 4
     assert cli["size_rad"] == r.size
     assert [cli[f"range_{i + 1}_rad"] for i in range(7)] == list(r.ranges)
+
+
+def test_limits(baseline):
+    # tests/data/4dof_limits.csv: with limits the optimum is 300° + 360° + 360° + 280°
+    # = 22.6893 rad (docs/theory.md (3.4)), and every arc lies inside its joint's limits.
+    from conftest import TEST_DATA
+
+    path = TEST_DATA / "4dof_limits.csv"
+    robot = ftk.Robot.from_dh(path)
+    np.testing.assert_allclose(np.degrees(robot.lower), [-150, -np.inf, -np.inf, -120])
+    r = ftk.measure(robot, limits=True)
+    assert r.limits
+    assert r.optimal_size == pytest.approx(math.radians(300 + 360 + 360 + 280), rel=1e-15)
+    for i in (0, 3):
+        for lo, hi in r.arcs[i]:
+            assert robot.lower[i] - 1e-9 <= lo and hi <= robot.upper[i] + 1e-9
+    cli = analyze_json("--dh", path, "--limits")
+    assert cli["size_rad"] == r.size and cli["optimal_size_rad"] == r.optimal_size
+    assert [cli[f"range_{i + 1}_rad"] for i in range(4)] == list(r.ranges)
+
+
+def test_modified_convention_is_another_robot(baseline):
+    standard = baseline("4dof")
+    modified = ftk.Robot.from_dh(BASELINES / "4dof.csv", convention="modified")
+    assert modified.convention == "modified"
+    assert not np.allclose(standard.fk(), modified.fk())
+    cli = analyze_json("--dh", BASELINES / "4dof.csv", "--convention", "modified",
+                       "--kinematics-only")
+    r = ftk.measure(modified, kinematics_only=True)
+    assert [cli["x_m"], cli["y_m"], cli["z_m"]] == list(r.tool[:3, 3])
+    np.testing.assert_allclose(modified.fk(), r.tool, atol=1e-15)

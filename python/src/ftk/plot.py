@@ -27,6 +27,7 @@ try:
     from matplotlib.colors import LogNorm
     from matplotlib.figure import Figure
     from matplotlib.patches import Wedge
+    from matplotlib.ticker import FuncFormatter
 except ImportError as e:  # pragma: no cover - the message is the point
     raise ImportError("ftk.plot needs matplotlib: pip install matplotlib") from e
 
@@ -132,8 +133,15 @@ def manifold(trace: Trace, joints: Sequence[int] = (0, 1), *, ax=None,
             hi = max(min(float(c.max()), 100 * lo), 1.01 * lo)
         points = ax.scatter(deg[regular, 0], deg[regular, 1], c=c, s=markersize, cmap=cmap,
                             norm=LogNorm(vmin=lo, vmax=hi), linewidths=0, gid="samples")
-        fig.colorbar(points, ax=ax, label="condition number of J", shrink=0.85,
-                     extend="max" if c.max() > hi else "neither")
+        bar = fig.colorbar(points, ax=ax, label="condition number of J", shrink=0.85,
+                           extend="max" if c.max() > hi else "neither")
+        # Plain numbers (2, 5, 10, not 2×10⁰); over more than a decade only 2 and 5 between.
+        def minor(v, _):
+            mantissa = round(v / 10 ** math.floor(math.log10(v)), 6)
+            return f"{v:g}" if hi / lo < 10 or mantissa in (2, 5) else ""
+
+        bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        bar.ax.yaxis.set_minor_formatter(FuncFormatter(minor))
     if (~regular).any():
         ax.scatter(deg[~regular, 0], deg[~regular, 1], color="black", s=markersize,
                    linewidths=0, gid="singular-samples")
