@@ -773,6 +773,11 @@ NB_MODULE(_ftk, m) {
           },
           "path"_a, "comment"_a = "",
           "Writes to_dh_csv(comment) to path atomically (all or nothing).")
+      .def("__getstate__", [](const ftk::DhTable& t) { return ftk::io::format_dh_csv(t); })
+      .def("__setstate__",
+           [](ftk::DhTable& t, const std::string& csv) {
+             new (&t) ftk::DhTable(ftk::io::parse_dh_csv(csv, "<pickle>"));
+           })
       .def("__repr__", &robot_repr);
 
   nb::class_<ftk::AnalyzeResult>(
@@ -825,6 +830,12 @@ NB_MODULE(_ftk, m) {
             return r.size ? std::optional(r.size->optimal_size) : std::nullopt;
           },
           "The optimum: n*2*pi, or the sum of the limit widths with limits.")
+      .def_prop_ro(
+          "optimal",
+          [](const ftk::AnalyzeResult& r) {
+            return r.size ? std::optional(r.size->optimal_size) : std::nullopt;
+          },
+          "The same as optimal_size.")
       .def_prop_ro(
           "fraction",
           [](const ftk::AnalyzeResult& r) {

@@ -272,3 +272,13 @@ def test_type_stubs_are_installed():
     stub = (files / "_ftk.pyi").read_text()
     assert "def measure(" in stub and "class Report" in stub
     assert "numpy.typing.ArrayLike" in stub  # array-like arguments are typed as such
+
+
+def test_robot_pickles(baseline):
+    import pickle
+
+    r = ftk.Robot.from_dh(TEST_DATA / "4dof_limits.csv")
+    back = pickle.loads(pickle.dumps(r))
+    assert back.to_dh_csv() == r.to_dh_csv()
+    np.testing.assert_array_equal(back.lower, r.lower)
+    assert ftk.measure(back).optimal == ftk.measure(r).optimal_size
