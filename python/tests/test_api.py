@@ -237,8 +237,24 @@ def test_find_singularity(baseline):
 def test_urdf():
     if not ftk.HAVE_URDF:
         pytest.skip("built without urdfdom")
-    r = ftk.Robot.from_urdf(REPO / "data" / "robots" / "kuka_iiwa7.urdf")
+    path = REPO / "data" / "robots" / "kuka_iiwa7.urdf"
+    r = ftk.Robot.from_urdf(path)
     assert r.dof == 7 and r.has_limits
+    # At the URDF zero the iiwa stands straight up, every origin on z with rpy 0 up to the
+    # tcp: the tool at the sum of the joint origins' z from world to tcp (read here from the
+    # XML), and ftk_analyze --urdf gives the same pose and size, bit for bit.
+    import xml.etree.ElementTree as ET
+
+    from conftest import analyze_json
+
+    joints = {j.get("name"): j for j in ET.parse(path).getroot().findall("joint")}
+    chain = ["world_joint", *(f"iiwa_joint_{k}" for k in range(1, 8)), "iiwa_joint_ee",
+             "gripper_mount", "tcp_joint"]
+    z = sum(float(joints[name].find("origin").get("xyz").split()[2]) for name in chain)
+    rep = ftk.measure(r)
+    np.testing.assert_allclose(rep.tool[:3, 3], [0, 0, z], atol=1e-12)
+    cli = analyze_json("--urdf", path)
+    assert cli["size_rad"] == rep.size and cli["z_m"] == rep.tool[2, 3]
     with pytest.raises(ftk.ParseError) as e:
         ftk.Robot.from_urdf(TEST_DATA / "urdf" / "malformed.urdf")
     assert e.value.file.endswith("malformed.urdf") and e.value.line > 0
