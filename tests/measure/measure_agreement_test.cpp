@@ -25,6 +25,10 @@ void expect_agreement(const ftk::DhTable& table, const Eigen::Matrix<double, N, 
   for (int i = 0; i < model.dof(); ++i)
     EXPECT_NEAR(r.ranges[i], r.ranges_locked[i], 0.05) << what << ", joint " << i + 1;
   EXPECT_NEAR(r.size, *r.size_locked, 0.05 * model.dof()) << what;
+  // The arc sets kept beside the ranges are the ones measured (SizeResult::sets).
+  ASSERT_EQ(static_cast<int>(r.sets.size()), model.dof()) << what;
+  for (int i = 0; i < model.dof(); ++i)
+    EXPECT_NEAR(r.sets[i].measure(), r.ranges[i], 1e-9) << what << ", joint " << i + 1;
 }
 
 TEST(MeasureAgreement, FourJointBaseline) {
