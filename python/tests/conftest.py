@@ -16,8 +16,8 @@ TEST_DATA = REPO / "tests" / "data"
 
 def _tool(name):
     """The C++ tool `name`: $FTK_BIN_DIR/name, else the README's CI build (build/ci/apps),
-    else a release build; None when none was built (the comparisons are then skipped, the
-    checks against docs/theory.md's figures still run)."""
+    else a release build; None when none was built (the comparisons are then skipped, or
+    fail with FTK_REQUIRE_TOOLS=1; the checks against docs/theory.md's figures still run)."""
     candidates = []
     if os.environ.get("FTK_BIN_DIR"):
         candidates.append(pathlib.Path(os.environ["FTK_BIN_DIR"]) / name)
@@ -32,7 +32,10 @@ def run_tool(name, *args):
     """Runs a C++ tool; returns its stdout (text). Skips the test when the tool is missing."""
     tool = _tool(name)
     if tool is None:
-        pytest.skip(f"{name} is not built (set FTK_BIN_DIR, or build the ci preset)")
+        message = f"{name} is not built (set FTK_BIN_DIR, or build the ci preset)"
+        if os.environ.get("FTK_REQUIRE_TOOLS"):  # CI: the comparisons must run
+            pytest.fail(message)
+        pytest.skip(message)
     done = subprocess.run([str(tool), *map(str, args), "--quiet"], capture_output=True,
                           text=True, check=True, timeout=120)
     return done.stdout
