@@ -2,6 +2,9 @@
 // singular values of the pose Jacobian. Built by tests/cmake/*/ the three ways users consume ftk.
 #include <ftk/ftk.hpp>
 #include <iostream>
+#ifdef FTK_CONSUMER_URDF  // the optional component's headers compile in the consumer's standard
+#include <ftk/urdf/urdf.hpp>
+#endif
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -208,6 +208,9 @@ inline ::urdf::ModelInterfaceSharedPtr parse_model(std::string_view text, const 
 /// copies out what it needs, and the links are cut apart on leaving.
 struct CutLinks {
   ::urdf::ModelInterface& model;
+  // A constructor of its own: with the deleted copy, C++20 no longer takes CutLinks{m} as
+  // aggregate initialization.
+  explicit CutLinks(::urdf::ModelInterface& m) : model(m) {}
   CutLinks(const CutLinks&) = delete;
   CutLinks& operator=(const CutLinks&) = delete;
   ~CutLinks() {

@@ -10,6 +10,12 @@ message(STATUS "ftk ${ftk_VERSION} from ${ftk_DIR}; urdf: ${ftk_urdf_FOUND}, nlo
 
 add_executable(consumer ../consumer.cpp)
 target_link_libraries(consumer PRIVATE ftk::ftk)
+# This consumer is a C++20 program (ftk itself asks for C++17, the other consumers' default):
+# the headers must compile in both.
+target_compile_features(consumer PRIVATE cxx_std_20)
+if(ftk_urdf_FOUND)
+  target_compile_definitions(consumer PRIVATE FTK_CONSUMER_URDF)
+endif()
 foreach(comp IN LISTS FTK_COMPONENTS)
   # Linking checks that the component's target and its dependencies resolve.
   target_link_libraries(consumer PRIVATE ftk::${comp})
