@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(ftk_python LANGUAGES CXX)
 
-# C++17, as the library (its urdf reader relies on C++17 aggregate rules).
+# C++17, the standard the library asks for (its headers compile in C++20 too).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
