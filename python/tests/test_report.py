@@ -462,3 +462,106 @@ def test_the_browser_checks_can_fail(tmp_path):
                       "</body></html>")
     _, _, console = render(broken, tmp_path, 400, 300)
     assert any("nosuchfunction" in line for line in console), console
+
+
+# ----------------------------------------------------------------------------- more inputs
+
+
+def test_urdf(tmp_path):
+    if not ftk.HAVE_URDF:
+        pytest.skip("built without urdfdom")
+    path = BASELINES.parents[0] / "robots" / "kuka_iiwa7.urdf"
+    out = tmp_path / "iiwa.html"
+    code, err = run_report("--urdf", path, "-o", out)
+    assert code == 0, err
+    robot = ftk.Robot.from_urdf(path)
+    t = parse(out.read_text())
+    assert set(t.figures) == {"fig-robot-coverage", "fig-robot-manifold", "fig-robot-arm"}
+    assert value(kv(t.tables["robot-summary"])["size [rad]"]) == ftk.measure(robot).size
+    rows = body_rows(t.tables["robot-dh"])
+    assert [value(r[2]) for r in rows] == list(robot.a)
+    # The URDF's limits are in the DH table [deg].
+    assert [value(r[6]) for r in rows] == pytest.approx(np.degrees(robot.lower), abs=1e-9)
+
+
+def test_malformed_urdf_names_the_line(tmp_path):
+    bad = BASELINES.parents[1] / "tests" / "data" / "urdf" / "malformed.urdf"
+    code, err = run_report("--urdf", bad, "-o", tmp_path / "p.html")
+    assert code == report.EXIT_INPUT and re.search(r"malformed\.urdf:\d+:", err), err
+
+
+def _design_csv(tmp_path, designs):
+    n = designs[0].robot.dof
+    header = (["design", "seed", "backend", "status", "size_rad", "optimal_size_rad",
+               "fraction", "evaluations", "time_s"]
+              + [f"range_{i}_rad" for i in range(1, n + 1)]
+              + [f"{c}_{i}_{u}" for c, u in (("theta", "deg"), ("alpha", "deg"), ("a", "m"),
+                                              ("d", "m")) for i in range(1, n + 1)])
+    lines = [",".join(header)]
+    for d in designs:
+        r = d.robot
+        cells = ([d.design, d.seed, d.backend, d.status, repr(d.size), repr(d.optimal_size),
+                  repr(d.fraction), d.evaluations, repr(d.seconds)]
+                 + [repr(float(x)) for x in d.report.ranges]
+                 + [repr(math.degrees(x)) for x in r.configuration]
+                 + [repr(math.degrees(x)) for x in r.alpha]
+                 + [repr(float(x)) for x in r.a] + [repr(float(x)) for x in r.d])
+        lines.append(",".join(map(str, cells)))
+    p = tmp_path / "designs.csv"
+    p.write_text("\n".join(lines) + "\n")
+    return p
+
+
+def test_design_csv(tmp_path):
+    designs = ftk.design(ftk.Robot.from_dh(FOUR), restarts=2, seed=3)
+    out = tmp_path / "d.html"
+    code, err = run_report("--design-csv", _design_csv(tmp_path, designs), "-o", out)
+    assert code == 0, err
+    best = max(designs, key=lambda d: (d.size, -d.design))
+    t = parse(out.read_text())
+    assert len(body_rows(t.tables["design-rows"])) == 2
+    assert value(kv(t.tables["best-summary"])["size [rad]"]) == best.size
+    for row, a, th in zip(body_rows(t.tables["best-dh"]), best.robot.a, best.robot.configuration):
+        assert value(row[2]) == a
+        assert value(row[4]) == pytest.approx(math.degrees(th), abs=1e-9)
+    assert set(t.figures) == {"fig-best-ranges", "fig-best-arm"}
+
+
+def test_bad_design_csv(tmp_path):
+    designs = ftk.design(ftk.Robot.from_dh(FOUR))
+    p = _design_csv(tmp_path, designs)
+    lines = p.read_text().splitlines()
+    p.write_text(lines[0] + "\n" + lines[1].replace(repr(float(designs[0].robot.a[1])), "1.2.3")
+                 + "\n")
+    code, err = run_report("--design-csv", p, "-o", tmp_path / "p.html")
+    assert code == report.EXIT_INPUT and f"{p}:2: error: column 'a_2_m': '1.2.3'" in err, err
+    # A robot file that does not fit the designs (2 joints against 4).
+    code, err = run_report("--design-csv", _design_csv(tmp_path, designs), "--dh",
+                           BASELINES.parents[1] / "tests" / "data" / "planar_2link.csv",
+                           "-o", tmp_path / "p.html")
+    assert code == report.EXIT_INPUT and "the robot has 2" in err, err
+    assert not (tmp_path / "p.html").exists()
+
+
+def test_ctrl_c_writes_nothing(tmp_path, monkeypatch):
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(ftk, "trace", interrupted)
+    out = tmp_path / "p.html"
+    code, err = run_report("--dh", FOUR, "-o", out)
+    assert code == report.EXIT_INTERRUPTED and "nothing written" in err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_failed_write_leaves_the_old_page_and_no_temporary(tmp_path, monkeypatch):
+    out = tmp_path / "p.html"
+    out.write_text("old page")
+
+    def fail(src, dst):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "replace", fail)
+    code, err = run_report("--dh", FOUR, "-o", out)
+    assert code == report.EXIT_OUTPUT and "No space left on device" in err
+    assert out.read_text() == "old page" and [p.name for p in tmp_path.iterdir()] == ["p.html"]
