@@ -97,8 +97,9 @@ def _text_cell(s, tag: str = "td") -> str:
 def _table(table_id: str, caption: str, header: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = "\n".join("<tr>" + "".join(r) + "</tr>" for r in rows)
-    return (f"<table id='{table_id}'><caption>{html.escape(caption)}</caption>\n"
-            f"<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table>\n")
+    return (f"<div class='scroll'><table id='{table_id}'><caption>{html.escape(caption)}"
+            f"</caption>\n<thead><tr>{head}</tr></thead>\n<tbody>\n{body}\n</tbody></table>"
+            "</div>\n")
 
 
 def _kv_table(table_id: str, caption: str, items: Sequence[Tuple[str, str]]) -> str:
@@ -435,7 +436,8 @@ def _analyze_csv_section(path: pathlib.Path, robot) -> str:
                                        f"Row {k}: per joint"))
         ranges = [_float(path, row, f"range_{i}_rad") for i in range(1, n + 1)]
         parts.append("<div class='figures'>\n")
-        parts.append(_svg(_ranges_figure(ranges, f"row {k}: size {row['size_rad'] or '-'} rad"),
+        size = _num(_float(path, row, "size_rad"), ".4g") or "not measured"
+        parts.append(_svg(_ranges_figure(ranges, f"row {k}: size {size} rad"),
                           f"{name}-ranges", f"Row {k}: each joint's range, % of its circle"))
         if robot is not None:
             q = [math.radians(_float(path, row, f"theta_{i}_deg", required=True))
@@ -499,8 +501,8 @@ def _design_csv_section(path: pathlib.Path, robot) -> str:
     parts.append(_dh_table(design, f"{name}-dh", "Its DH table"))
     ranges = [_float(path, best, f"range_{i}_rad") for i in range(1, n + 1)]
     parts.append("<div class='figures'>\n")
-    parts.append(_svg(_ranges_figure(ranges, f"design {best['design']}: size "
-                                     f"{best['size_rad']} rad"),
+    size = _num(_float(path, best, "size_rad"), ".4g")
+    parts.append(_svg(_ranges_figure(ranges, f"design {best['design']}: size {size} rad"),
                       f"{name}-ranges", "Each joint's range, % of its circle"))
     parts.append(_svg(plot.arm(design), f"{name}-arm",
                       "The design at its singular configuration, joint axes in red"))
@@ -524,6 +526,7 @@ thead th { background: #f0f0f0; }
 .figures { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
 figure { margin: 0; } figcaption { font-size: .85em; color: #555; max-width: 36em; }
 svg.figure { max-width: 100%; height: auto; }
+.scroll { overflow-x: auto; max-width: 100%; }
 pre { background: #f6f6f6; padding: .6em; overflow-x: auto; }
 .meta td, .meta th { border: none; padding: .1em .6em .1em 0; }
 .note { background: #fff6e0; border-left: 4px solid #e0a800; padding: .5em 1em; }
