@@ -399,9 +399,9 @@ def chromium():
             return shutil.which(name)
     message = ("Chromium is not installed (Debian: apt-get install chromium; or set "
                "FTK_CHROMIUM): the page was not rendered")
-    if os.environ.get("FTK_REQUIRE_BROWSER") == "1":
-        pytest.fail(message + " and FTK_REQUIRE_BROWSER=1")
-    pytest.skip(message)
+    if os.environ.get("FTK_REQUIRE_BROWSER", "") not in ("", "0"):  # CI: it must run
+        pytest.fail(message + ", and FTK_REQUIRE_BROWSER is set")
+    pytest.skip(message + " (FTK_REQUIRE_BROWSER=1 makes this a failure)")
 
 
 CONSOLE = re.compile(r":CONSOLE[:(\]]")
@@ -441,6 +441,9 @@ def test_the_page_renders_in_chromium(page_design, tmp_path):
     assert not blank(image), "the screenshot is blank"
     # Enough ink for tables and figures: more than 5% of the pixels are not white.
     assert (image[..., :3].mean(axis=2) < 0.95).mean() > 0.05
+    # The SVGs were drawn: the coverage rings' blue (ftk.plot.COVERED) is on the screen.
+    blue = np.array([0x2B, 0x7B, 0xBA]) / 255
+    assert (np.abs(image[..., :3] - blue).max(axis=2) < 0.03).mean() > 0.002
     assert console == [], console
     expected = parse(text).figures
     assert len(expected) == 6

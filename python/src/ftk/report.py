@@ -39,7 +39,7 @@ EXIT_NOT_REDUNDANT = 6
 EXIT_CODES = """\
 exit codes:
   0  success: the page was written
-  1  internal error (a bug)
+  1  internal error (a bug), or matplotlib is not installed
   2  usage error: unknown option, no input or two, --design with a CSV input, bad --q
      (count, number), --task, --joints, or -o naming an input file
   3  input error: a robot file (DH CSV, URDF) or a CSV of ftk_analyze/ftk_design is
@@ -789,7 +789,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = parser.parse_args(argv)  # exits 2 on a bad command line
     command = shlex.join(["ftk-report", *argv])
     try:
-        import matplotlib
+        import matplotlib  # before any work: without it there is no page
 
         matplotlib.use("Agg")
         inputs = [p for p in (args.dh, args.urdf, args.analyze_csv, args.design_csv) if p]
@@ -807,6 +807,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     except OutputError as e:
         print(f"ftk-report: {e}", file=sys.stderr)
         return EXIT_OUTPUT
+    except ImportError as e:  # matplotlib missing: ftk.plot says what to install
+        print(f"ftk-report: {e}", file=sys.stderr)
+        return EXIT_INTERNAL
     except KeyboardInterrupt:
         print("ftk-report: interrupted: nothing written", file=sys.stderr)
         return EXIT_INTERRUPTED
