@@ -568,3 +568,32 @@ def test_a_failed_write_leaves_the_old_page_and_no_temporary(tmp_path, monkeypat
     code, err = run_report("--dh", FOUR, "-o", out)
     assert code == report.EXIT_OUTPUT and "No space left on device" in err
     assert out.read_text() == "old page" and [p.name for p in tmp_path.iterdir()] == ["p.html"]
+
+
+def test_limits_are_in_the_dh_table(tmp_path):
+    path = BASELINES.parents[1] / "tests" / "data" / "4dof_limits.csv"
+    out = tmp_path / "l.html"
+    code, err = run_report("--dh", path, "--limits", "-o", out)
+    assert code == 0, err
+    t = parse(out.read_text()).tables
+    rows = body_rows(t["robot-dh"])
+    want = dh_file_rows(path)
+    for row, w in zip(rows, want):
+        for cell, col in ((row[6], "min_deg"), (row[7], "max_deg")):
+            if w[col].strip():
+                assert float(cell[0]) == pytest.approx(float(w[col]), abs=1e-9)
+            else:
+                assert cell == ("", None)
+    s = kv(t["robot-summary"])
+    # docs: with --limits the optimum is 300° + 360° + 360° + 280° = 22.6893 rad.
+    assert value(s["optimal size [rad]"]) == pytest.approx(math.radians(1300), rel=1e-12)
+    assert s["joint limits applied"][0] == "on"
+
+
+def test_same_inputs_same_page(tmp_path, monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
+    out = tmp_path / "p.html"
+    assert run_report("--dh", FOUR, "-o", out)[0] == 0
+    first = out.read_bytes()
+    assert run_report("--dh", FOUR, "-o", out)[0] == 0
+    assert out.read_bytes() == first

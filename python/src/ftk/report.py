@@ -26,6 +26,7 @@ import re
 import shlex
 import sys
 import tempfile
+import textwrap
 from typing import Dict, Iterable, List, Optional, Sequence, Tuple
 
 EXIT_OK = 0
@@ -606,13 +607,14 @@ def _check_output(out: pathlib.Path, inputs: Sequence[pathlib.Path]) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="ftk-report",
-        description="Writes one self-contained HTML page (inline SVG figures, no script) of "
-                    "what ftk finds for an arm: the measure of its self-motion manifolds at a "
-                    "configuration (summary, per-joint ranges in rad, deg and %, the DH table, "
-                    "coverage rings, the manifolds projected onto two joints, the arm), with "
-                    "--design the designs found from it, or the same for the CSV rows "
-                    "ftk_analyze and ftk_design wrote. The page names the command, the ftk "
-                    "version and the date (UTC; SOURCE_DATE_EPOCH fixes it).",
+        description=textwrap.fill(
+            "Writes one self-contained HTML page (inline SVG figures, no script) of what ftk "
+            "finds for an arm: the measure of its self-motion manifolds at a configuration "
+            "(summary, per-joint ranges in rad, deg and %, the DH table, coverage rings, the "
+            "manifolds projected onto two joints, the arm), with --design also the designs "
+            "found from it; or the same for the CSV rows ftk_analyze and ftk_design wrote. "
+            "The page names the command, the ftk version and the date (UTC; "
+            "SOURCE_DATE_EPOCH fixes it).", 79),
         epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter)
     src = p.add_argument_group("input (one robot file, or a CSV of the tools with an optional "
                                "robot file)")
@@ -636,7 +638,7 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--task", choices=["position", "pose", "orientation", "planar"],
                    help="task space (default: the file's '# task:' line, else pose)")
     m.add_argument("--limits", action="store_true", help="apply the joint limits")
-    m.add_argument("--seed", type=int, default=1, help="seed of every random choice (default 1)")
+    m.add_argument("--seed", type=int, metavar="N", default=1, help="seed of every random choice (default 1)")
     m.add_argument("--joints", metavar="I,J",
                    help="the two joints (1-based) of the manifold projection (default: the "
                         "two of largest range)")
@@ -644,16 +646,16 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--design", action="store_true",
                    help="also design from the arm (ftk.design, the coordinate ascent unless "
                         "--backend) and report the designs and the best one")
-    d.add_argument("--restarts", type=int, default=1, help="design restarts (default 1)")
-    d.add_argument("--threads", type=int, default=1, help="threads of the design (default 1)")
-    d.add_argument("--max-evaluations", type=int, default=20000,
+    d.add_argument("--restarts", type=int, metavar="N", default=1, help="design restarts (default 1)")
+    d.add_argument("--threads", type=int, metavar="N", default=1, help="threads of the design (default 1)")
+    d.add_argument("--max-evaluations", type=int, metavar="N", default=20000,
                    help="size evaluations per restart (default 20000)")
-    d.add_argument("--time-limit", type=float, default=0.0,
+    d.add_argument("--time-limit", type=float, metavar="S", default=0.0,
                    help="seconds per restart (default 0: none)")
-    d.add_argument("--backend", default="auto", help="coordinate, nlopt:ALG or auto (default)")
+    d.add_argument("--backend", default="auto", metavar="NAME", help="coordinate, nlopt:ALG or auto (default)")
     p.add_argument("-o", "--output", type=pathlib.Path, required=True, metavar="REPORT.html",
                    help="the page to write (atomically)")
-    p.add_argument("--title", help="the page's title (default: from the input)")
+    p.add_argument("--title", metavar="TEXT", help="the page's title (default: from the input)")
     return p
 
 
