@@ -348,13 +348,16 @@ def test_usage_errors(tmp_path, args, message):
     assert not (tmp_path / "p.html").exists()
 
 
-def test_output_errors_come_before_the_work(tmp_path):
-    start = time.monotonic()
+def test_output_errors_come_before_the_work(tmp_path, monkeypatch):
+    def no_work(*args, **kwargs):
+        raise AssertionError("a measure or a design ran before the output was checked")
+
+    monkeypatch.setattr(ftk, "trace", no_work)
+    monkeypatch.setattr(ftk, "design", no_work)
     code, err = run_report("--dh", FOUR, "--design", "-o", tmp_path / "no" / "p.html")
-    assert code == report.EXIT_OUTPUT and "does not exist" in err
+    assert code == report.EXIT_OUTPUT and "does not exist" in err, err
     code, err = run_report("--dh", FOUR, "-o", tmp_path)
-    assert code == report.EXIT_OUTPUT and "is a directory" in err
-    assert time.monotonic() - start < 1.0  # no measure, no design was run
+    assert code == report.EXIT_OUTPUT and "is a directory" in err, err
 
 
 def test_output_must_not_be_the_input(tmp_path):
