@@ -95,7 +95,8 @@ def _text_cell(s, tag: str = "td") -> str:
     return f"<{tag}>{html.escape('' if s is None else str(s))}</{tag}>"
 
 
-def _table(table_id: str, caption: str, header: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
+def _table(table_id: str, caption: str, header: Sequence[str],
+           rows: Iterable[Sequence[str]]) -> str:
     head = "".join(f"<th>{html.escape(h)}</th>" for h in header)
     body = "\n".join("<tr>" + "".join(r) + "</tr>" for r in rows)
     return (f"<div class='scroll'><table id='{table_id}'><caption>{html.escape(caption)}"
@@ -293,7 +294,8 @@ def _designs_table(designs, table_id: str) -> str:
 # ----------------------------------------------------------------------------- CSV inputs
 
 
-def _read_rows(path: pathlib.Path, required: Sequence[str]) -> Tuple[List[str], List[Dict[str, str]]]:
+def _read_rows(path: pathlib.Path,
+               required: Sequence[str]) -> Tuple[List[str], List[Dict[str, str]]]:
     """The rows of a CSV the C++ tools wrote (one header line; '#' lines skipped). Raises
     InputError 'FILE:LINE: error: ...'."""
     try:
@@ -638,7 +640,8 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--task", choices=["position", "pose", "orientation", "planar"],
                    help="task space (default: the file's '# task:' line, else pose)")
     m.add_argument("--limits", action="store_true", help="apply the joint limits")
-    m.add_argument("--seed", type=int, metavar="N", default=1, help="seed of every random choice (default 1)")
+    m.add_argument("--seed", type=int, metavar="N", default=1,
+                   help="seed of every random choice (default 1)")
     m.add_argument("--joints", metavar="I,J",
                    help="the two joints (1-based) of the manifold projection (default: the "
                         "two of largest range)")
@@ -646,13 +649,16 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--design", action="store_true",
                    help="also design from the arm (ftk.design, the coordinate ascent unless "
                         "--backend) and report the designs and the best one")
-    d.add_argument("--restarts", type=int, metavar="N", default=1, help="design restarts (default 1)")
-    d.add_argument("--threads", type=int, metavar="N", default=1, help="threads of the design (default 1)")
+    d.add_argument("--restarts", type=int, metavar="N", default=1,
+                   help="design restarts (default 1)")
+    d.add_argument("--threads", type=int, metavar="N", default=1,
+                   help="threads of the design (default 1)")
     d.add_argument("--max-evaluations", type=int, metavar="N", default=20000,
                    help="size evaluations per restart (default 20000)")
     d.add_argument("--time-limit", type=float, metavar="S", default=0.0,
                    help="seconds per restart (default 0: none)")
-    d.add_argument("--backend", default="auto", metavar="NAME", help="coordinate, nlopt:ALG or auto (default)")
+    d.add_argument("--backend", default="auto", metavar="NAME",
+                   help="coordinate, nlopt:ALG or auto (default)")
     p.add_argument("-o", "--output", type=pathlib.Path, required=True, metavar="REPORT.html",
                    help="the page to write (atomically)")
     p.add_argument("--title", metavar="TEXT", help="the page's title (default: from the input)")
