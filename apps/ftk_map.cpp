@@ -92,16 +92,15 @@ struct Cli {
                    "--around, the orientation of --grid")
         ->type_name("DEG,DEG,...");
     CLI::App* where = app.add_option_group("Locations", "Where to measure: exactly one of");
-    CLI::Option* grid = where
-                            ->add_option("--grid", grid_text,
-                                         "A grid of positions X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ [m] (a "
-                                         "count of 1: a plane or a line; planar: two axes)")
-                            ->type_name("GRID");
-    CLI::Option* file =
-        where
-            ->add_option("--locations", locations_path,
-                         "A CSV file of rows x,y,z[,qw,qx,qy,qz] [m] (optional header, # comments)")
-            ->type_name("FILE");
+    where
+        ->add_option("--grid", grid_text,
+                     "A grid of positions X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ [m] (a count of 1: a "
+                     "plane or a line; planar: two axes)")
+        ->type_name("GRID");
+    where
+        ->add_option("--locations", locations_path,
+                     "A CSV file of rows x,y,z[,qw,qx,qy,qz] [m] (optional header, # comments)")
+        ->type_name("FILE");
     CLI::Option* around_option =
         where
             ->add_option("--around", around,
@@ -131,8 +130,6 @@ struct Cli {
         ->type_name("R,P,Y")
         ->excludes(around_option)
         ->excludes(sample_option);
-    static_cast<void>(grid);
-    static_cast<void>(file);
     ftk::app::add_checked(app, "--tolerance", tolerance,
                           "Fault tolerant where size >= (1 - tolerance) * optimum",
                           CLI::Range(0.0, 0.5));
