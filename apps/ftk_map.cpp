@@ -106,13 +106,13 @@ struct Cli {
             ->add_option("--around", around,
                          "K seeded locations within --radius (and --angle) of the tool location "
                          "at the reference configuration")
-            ->check(CLI::Range(1, 10000000))
+            ->check(CLI::Range(1, static_cast<int>(ftk::kMaxLocations)))
             ->type_name("K");
     CLI::Option* sample_option =
         where
             ->add_option("--sample", sample,
                          "The tool locations of K seeded random configurations (reachable)")
-            ->check(CLI::Range(1, 10000000))
+            ->check(CLI::Range(1, static_cast<int>(ftk::kMaxLocations)))
             ->type_name("K");
     where->require_option(1);
     CLI::Option* radius_option = ftk::app::add_checked(

@@ -998,7 +998,7 @@ ftk_cli_test(map.bad_grid EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" 
   STDOUT "^$" STDERR "^ftk_map: --grid: axis y '0:1' is not LO:HI:COUNT\n")
 ftk_cli_test(map.bad_grid_count EXE "${_map}" RC 2
   ARGS --dh "${_baselines}/4dof.csv" --grid 0:1:3,0:1:3,0:1:2.5
-  STDERR "^ftk_map: --grid: axis z: COUNT '2\\.5' is not a whole number from 1 to 10000000\n")
+  STDERR "^ftk_map: --grid: axis z: COUNT '2\\.5' is not a whole number from 1 to 1000000\n")
 ftk_cli_test(map.grid_planar_axes EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv" --grid 0:1:3,0:1:3
   STDERR "^ftk_map: --grid: the position task needs three axes")
 ftk_cli_test(map.bad_orientation EXE "${_map}" RC 2

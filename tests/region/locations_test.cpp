@@ -65,7 +65,7 @@ TEST(Grid, RejectsBadTextSayingWhichAxis) {
                    "axis z: LO 'a' is not a finite number");
   EXPECT_THROW_MSG(ftk::parse_grid("0:nan:3,0:1:3,0:1:3"), ftk::InvalidArgument,
                    "axis x: HI 'nan'");
-  for (const char* count : {"0", "2.5", "-1", "x", "1e9"})
+  for (const char* count : {"0", "2.5", "-1", "x", "2e6"})
     EXPECT_THROW_MSG(ftk::parse_grid(std::string("0:1:") + count + ",0:1:3,0:1:3"),
                      ftk::InvalidArgument, "axis x: COUNT '", "' is not a whole number");
   EXPECT_THROW_MSG(ftk::parse_grid("0:1:3,1:0:3,0:1:3"), ftk::InvalidArgument,
@@ -74,8 +74,8 @@ TEST(Grid, RejectsBadTextSayingWhichAxis) {
                    "axis y: a COUNT of 1");
   EXPECT_THROW_MSG(ftk::parse_grid("0:1:3,0:1:3,2:2:4"), ftk::InvalidArgument,
                    "axis z: LO = HI gives a single value");
-  EXPECT_THROW_MSG(ftk::parse_grid("0:1:10000,0:1:10000"), ftk::InvalidArgument,
-                   "100000000 points");
+  EXPECT_THROW_MSG(ftk::parse_grid("0:1:1000,0:1:1001"), ftk::InvalidArgument,
+                   "the grid has 1001000 points; at most 1000000");
 }
 
 TEST(LocationsCsv, ReadsRowsOfThreeAndSevenWithCommentsAndAHeader) {

@@ -35,8 +35,9 @@
 
 namespace ftk {
 
-/// The most locations a generator makes (a grid of 10⁷ points is already hours of measuring).
-inline constexpr long long kMaxLocations = 10'000'000;
+/// The most locations a generator makes: a million PA-10 locations are more than an hour on two
+/// cores; a larger campaign runs in parts.
+inline constexpr long long kMaxLocations = 1'000'000;
 
 /// A set of locations and what the region figures need to know about it.
 struct Region {

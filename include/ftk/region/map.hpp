@@ -61,12 +61,15 @@ struct MapOptions {
 
 struct LocationResult {
   Eigen::Isometry3d location = Eigen::Isometry3d::Identity();
-  bool measured = false;        ///< false: a stop came before it was measured whole (no figures)
-  bool reachable = false;       ///< an IK start reached it (within the limits when they apply)
-  bool warm = false;            ///< it was measured from its predecessor's solutions
-  Eigen::VectorXd q;            ///< the solution the measure started from (when reachable)
-  SizeResult size;              ///< the measure there (when reachable)
-  bool fault_tolerant = false;  ///< size ≥ (1 − τ)·optimal
+  bool measured = false;   ///< false: a stop came before it was measured whole (no figures)
+  bool reachable = false;  ///< an IK start reached it (within the limits when they apply)
+  bool warm = false;       ///< it was measured from its predecessor's solutions
+  Eigen::VectorXd q;       ///< the solution the measure started from (when reachable)
+  /// The measure there (when reachable). Its `traced` part (the tracer's arcs, singular points
+  /// and starts) is kept only with size.manifolds.trace.record_samples: a map of many
+  /// locations would hold every trace.
+  SizeResult size;
+  bool fault_tolerant = false;             ///< size ≥ (1 − τ)·optimal
   std::vector<bool> joint_fault_tolerant;  ///< range_i ≥ (1 − τ)·(2π or joint i's limit width)
 
   double fraction() const { return reachable ? size.fraction() : 0.0; }

@@ -77,8 +77,9 @@ class LocationMapper {
     for (int j = 0; j < model_.dof(); ++j)
       r.joint_fault_tolerant[j] = r.size.ranges[j] >= keep * limits_.width(j);
     warm.location = r.location;
-    warm.solutions = r.size.traced.starts;
+    warm.solutions = std::move(r.size.traced.starts);
     if (warm.solutions.empty()) warm.solutions.emplace_back(q);  // r ≠ 1: nothing traced
+    if (!size.manifolds.trace.record_samples) r.size.traced = TraceResult();
     return r;
   }
 
