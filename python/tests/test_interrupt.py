@@ -23,8 +23,14 @@ print("finished", flush=True)
 """
 
 
+# Python raises KeyboardInterrupt on SIGINT only where it inherits SIGINT's default action; a
+# shell without job control that runs a command in the background (`cmd &`, as some CI runners
+# do) starts it with SIGINT ignored. The child takes the handler an interactive Python has.
+DEFAULT_SIGINT = "import signal; signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+
+
 def run_and_interrupt(code, delay):
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-c", DEFAULT_SIGINT + code], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
     assert p.stdout.readline().strip() == "started"
     time.sleep(delay)  # well inside the call
