@@ -21,6 +21,7 @@
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/version.hpp"
 #include "progress.hpp"
+#include "region_options.hpp"
 #include "summary.hpp"
 #ifdef FTK_HAVE_NLOPT
 #include "ftk/design/nlopt/run.hpp"
@@ -52,6 +53,12 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"a_i_m", "m", "DH length of joint i"},
     {"d_i_m", "m", "DH offset of joint i"},
     {"limits", "-", "on with --limits, or --urdf without --no-limits; else off"},
+    {"objective", "-", "with a region (--around, --grid, --locations): point, region, region-ft"},
+    {"objective_value", "-",
+     "what the design maximized: the size [rad] (r >= 2: the --measure figure) or the region's"},
+    {"region_locations, region_reachable", "-", "the region's locations, reachable ones"},
+    {"region_fault_tolerant_fraction", "-", "fault-tolerant share of the reachable locations"},
+    {"region_mean_fraction", "-", "mean size / optimum over the reachable locations"},
 };
 
 /// The --help footer: the columns of the result.
@@ -77,7 +84,8 @@ struct Cli {
   static constexpr const char* kUsageErrors =
       "bad option, no --dh or --urdf, bad --task, --free/--fix\n"
       "     that leave nothing to change, --restart beyond --restarts, --convention with\n"
-      "     --urdf, --limits with --no-limits, an output path that is the input file";
+      "     --urdf, --limits with --no-limits, an output path that is the input file,\n"
+      "     a region objective without a region, a bad --grid or --orientation";
   ftk::app::CommonOptions common;
   std::string out_path, out_dir;
   int backend = -1;  ///< index into backend_choices(); -1: default_backend()
@@ -89,6 +97,7 @@ struct Cli {
   double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2, snap = 1e-9;
   bool quiet = false;
   ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
+  ftk::app::DesignRegionOptions region;
 
   void add_options(CLI::App& app) {
     common.add_robot(app, "Baseline robot");
@@ -141,6 +150,7 @@ struct Cli {
                           "measured; 0 = full precision",
                           CLI::NonNegativeNumber);
     add_backend_option(app);
+    region.add_options(app);
     app.add_option("--out", out_path,
                    "Write the result here (atomically) instead of standard output")
         ->type_name("FILE");
@@ -235,6 +245,8 @@ struct Cli {
     o.measure.manifolds.ik_starts = ik_starts;
     o.measure.manifolds.seed = common.seed;
     o.measure.limits = common.limits_on();
+    o.region = region.objective_for(table, ftk::detail::resolve_task(table, common.task),
+                                    table.configuration(), common);
     o.stop = stop;
     if (restart > 0 && restarts_option->count() > 0 && restart > restarts)
       throw ftk::app::UsageError("--restart " + std::to_string(restart) + " is beyond --restarts " +
@@ -287,6 +299,15 @@ CsvRow design_row(const ftk::design::BatchDesign& design, int n, const std::stri
     add(row, "d_" + j + "_m", length(dh(i).d));
   }
   add(row, "limits", cli.common.limits_on() ? "on" : "off");
+  if (cli.region.given()) {
+    const std::optional<ftk::RegionSummary>& s = r.region;
+    add(row, "objective", ftk::design::to_string(cli.region.objective));
+    add(row, "objective_value", figure(r.objective));
+    add(row, "region_locations", s ? std::to_string(s->locations) : "");
+    add(row, "region_reachable", s ? std::to_string(s->reachable) : "");
+    add(row, "region_fault_tolerant_fraction", s ? s->fault_tolerant_fraction : std::nullopt);
+    add(row, "region_mean_fraction", s ? s->mean_fraction : std::nullopt);
+  }
   return row;
 }
 
@@ -351,8 +372,11 @@ int run(const Cli& cli, const char* argv0) {
   {
     const double optimum =
         ftk::JointLimits(ftk::Model<>(table), cli.common.limits_on()).optimum(table.dof());
-    ftk::app::Heartbeat heartbeat(!cli.quiet, ftk::app::design_beat("ftk_design", progress, optimum,
-                                                                    cli.time_limit, cli.threads));
+    const ftk::design::Objective kind = options.design.region.kind;
+    ftk::app::Heartbeat heartbeat(
+        !cli.quiet,
+        ftk::app::design_beat("ftk_design", progress, optimum, cli.time_limit, cli.threads,
+                              kind == ftk::design::Objective::point ? nullptr : to_string(kind)));
     designs = ftk::design::run(table, options);
   }
 

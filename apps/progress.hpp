@@ -100,11 +100,15 @@ class Heartbeat {
 };
 
 /// ", best 24.93 of 25.13 rad" from a Progress's best size, or "" before there is one.
-inline std::string best_so_far(const Progress& progress, double optimal_size) {
+inline std::string best_so_far(const Progress& progress, double optimal_size,
+                               const char* objective = nullptr) {
   const double best = progress.best.load(std::memory_order_relaxed);
   if (std::isnan(best)) return "";
   char text[96];
-  std::snprintf(text, sizeof text, ", best %.2f of %.2f rad", best, optimal_size);
+  if (objective != nullptr)  // a region objective's figure, of at most 1
+    std::snprintf(text, sizeof text, ", best %s %.3f of 1", objective, best);
+  else
+    std::snprintf(text, sizeof text, ", best %.2f of %.2f rad", best, optimal_size);
   return text;
 }
 
@@ -118,14 +122,17 @@ inline std::string time_left(double elapsed, long done, long total) {
 /// ftk_design's beat: restarts done of total, evaluations, the best size so far of the optimum,
 /// the time elapsed and an estimate of the time left: from the restarts done, or before the
 /// first ends from the time limit (a restart ends at it, but for its final measure).
+/// `objective`: the name of a region objective, whose figure the best is; nullptr: the size.
 inline Heartbeat::Line design_beat(const char* tool, const Progress& progress, double optimal_size,
-                                   double time_limit, int threads) {
+                                   double time_limit, int threads,
+                                   const char* objective = nullptr) {
   return [=, &progress](double elapsed) {
     const long done = progress.done.load(), total = progress.total.load();
-    std::string s =
-        std::string(tool) + ": " + std::to_string(done) + " of " + std::to_string(total) +
-        " restarts done, " + std::to_string(progress.evaluations.load()) + " evaluations" +
-        best_so_far(progress, optimal_size) + ", " + format_duration(elapsed) + " elapsed";
+    std::string s = std::string(tool) + ": " + std::to_string(done) + " of " +
+                    std::to_string(total) + " restarts done, " +
+                    std::to_string(progress.evaluations.load()) + " evaluations" +
+                    best_so_far(progress, optimal_size, objective) + ", " +
+                    format_duration(elapsed) + " elapsed";
     if (done > 0 && total > done) {
       s += time_left(elapsed, done, total);
     } else if (done == 0 && time_limit > 0 && total > 0) {

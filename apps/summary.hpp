@@ -218,9 +218,13 @@ inline std::string design_summary(const char* tool, const Robot& robot, Task tas
   for (const auto& [status, count] : statuses)
     s += detail::format("    %-15s %d design%s\n", (status + ":").c_str(), count,
                         count == 1 ? "" : "s");
+  // The best by the objective: the size, or a region objective's figure.
+  const auto score = [](const design::DesignResult& r) {
+    return r.kind == design::Objective::point ? r.size : r.objective;
+  };
   const design::BatchDesign* best = nullptr;
   for (const design::BatchDesign& d : designs)
-    if (d.result.measured && (best == nullptr || d.result.size > best->result.size)) best = &d;
+    if (d.result.measured && (best == nullptr || score(d.result) > score(best->result))) best = &d;
   if (best == nullptr) return s + "  no design was measured\n";
   const design::DesignResult& r = best->result;
   const std::size_t k = static_cast<std::size_t>(best - designs.data());
@@ -235,6 +239,16 @@ inline std::string design_summary(const char* tool, const Robot& robot, Task tas
   s += singularity_summary(at.sigma, task);
   s += limits_summary(r.table, q, limits);
   s += size_summary(r.report, r.table);
+  if (r.region && r.region->reachable > 0)
+    s += detail::format(
+        "  its region (%s): %d of %d locations reachable, %d fault tolerant (%.1f %%), mean "
+        "fraction %.4f\n",
+        design::to_string(r.kind), r.region->reachable, r.region->locations,
+        r.region->fault_tolerant, 100 * r.region->fault_tolerant_fraction.value_or(0),
+        r.region->mean_fraction.value_or(0));
+  else if (r.region)
+    s += detail::format("  its region: none of its %d locations is reachable\n",
+                        r.region->locations);
   return s;
 }
 

@@ -1037,3 +1037,69 @@ add_test(NAME cli.map.progress
     $<TARGET_FILE:ftk_map> --dh "${_baselines}/pa10.csv" --grid=-0.1:0.1:20,0.31:0.51:20,-0.5:-0.3:20
     --out rows.csv)
 set_tests_properties(cli.map.progress PROPERTIES TIMEOUT 120)
+
+# ---- ftk_design: designs for a region (docs/theory.md §6.1, "Designs for a region") ------------
+# The 4-joint baseline's point design with its region's figures: the 32 seeded locations within
+# 0.05 m of its singular location. ftk_map re-measures the written design to the same figures,
+# digit for digit. A region-ft design from that point design then makes more of the ball fault
+# tolerant (21 of 32 before, all 32 after, when this was written), ftk_map again re-measures it
+# to the row's figures, and on 200 locations of the ball neither design saw (another seed) its
+# fault-tolerant share is larger too (0.50 before, 0.96 after).
+set(_region_work "${_cli_work}/design.region")
+set(_ball --around 32 --radius 0.05)
+ftk_cli_test(design.region_point EXE "${_design}" WORKDIR "${_region_work}" SETUP design_region_point
+  ARGS --dh "${_baselines}/4dof.csv" --quiet ${_ball} --out point.csv --out-dir point
+  FILE point.csv FILE_MATCHES
+    ",limits,objective,objective_value,region_locations,region_reachable,region_fault_tolerant_fraction,region_mean_fraction\n1,1,coordinate,optimal,[^\n]*,off,point,[^,]+,32,32,[^,]+,[^,]+\n$")
+ftk_cli_test(map.region_point EXE "${_map}" WORKDIR "${_region_work}"
+  FIXTURE design_region_point SETUP map_region_point
+  ARGS --dh point/design_1.csv ${_ball} --quiet --summary point_summary.csv --out point_rows.csv
+  SAME_VALUES "point_summary.csv:fault_tolerant_fraction=point.csv:region_fault_tolerant_fraction"
+    "point_summary.csv:mean_fraction=point.csv:region_mean_fraction")
+ftk_cli_test(design.region_ft EXE "${_design}" WORKDIR "${_region_work}"
+  FIXTURE map_region_point SETUP design_region_ft TIMEOUT 600
+  ARGS --dh point/design_1.csv --quiet --objective region-ft ${_ball} --out region.csv
+    --out-dir region
+  SAME_VALUES "region.csv:region_fault_tolerant_fraction>point_summary.csv:fault_tolerant_fraction")
+ftk_cli_test(map.region_ft EXE "${_map}" WORKDIR "${_region_work}" FIXTURE design_region_ft
+  ARGS --dh region/design_1.csv ${_ball} --quiet --summary region_summary.csv --out region_rows.csv
+  SAME_VALUES "region_summary.csv:fault_tolerant_fraction=region.csv:region_fault_tolerant_fraction"
+    "region_summary.csv:mean_fraction=region.csv:region_mean_fraction"
+    "region_summary.csv:fault_tolerant=region.csv:region_locations")
+set(_unseen --around 200 --radius 0.05 --seed 7 --quiet)
+ftk_cli_test(map.region_unseen_point EXE "${_map}" WORKDIR "${_region_work}"
+  FIXTURE design_region_point SETUP map_region_unseen_point
+  ARGS --dh point/design_1.csv ${_unseen} --summary unseen_point.csv --out unseen_point_rows.csv
+  FILE unseen_point.csv)
+ftk_cli_test(map.region_unseen_ft EXE "${_map}" WORKDIR "${_region_work}"
+  FIXTURE "design_region_ft;map_region_unseen_point"
+  ARGS --dh region/design_1.csv ${_unseen} --summary unseen_ft.csv --out unseen_ft_rows.csv
+  SAME_VALUES "unseen_ft.csv:fault_tolerant_fraction>unseen_point.csv:fault_tolerant_fraction")
+if(FTK_HAVE_NLOPT)
+  # The NLopt backend maximizes a region objective too: Nelder–Mead on the mean fraction.
+  ftk_cli_test(design.region_nlopt EXE "${_design}" WORKDIR "${_region_work}"
+    FIXTURE map_region_point TIMEOUT 600
+    ARGS --dh point/design_1.csv --quiet --backend nlopt:neldermead --objective region ${_ball}
+      --max-evaluations 80 --out region_nlopt.csv
+    VALUES objective=region
+    SAME_VALUES "region_nlopt.csv:region_mean_fraction>point_summary.csv:mean_fraction")
+endif()
+# The region's options: a region objective needs a region, and takes one.
+ftk_cli_test(design.region_missing EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --objective region
+  STDOUT "^$" STDERR "^ftk_design: --objective region needs a region: --around K --radius R, --grid or --locations\n")
+ftk_cli_test(design.region_two EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --objective region ${_ball} --grid 0:1:2,0:1:2,0:1:2
+  STDOUT "^$" STDERR "^ftk_design: [^\n]*Region")
+ftk_cli_test(design.region_needs_radius EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --around 3 STDOUT "^$" STDERR "^ftk_design: --around requires --radius")
+ftk_cli_test(design.region_bad_grid EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --objective region --grid 0:1:3,0:1
+  STDOUT "^$" STDERR "^ftk_design: --grid: ")
+ftk_cli_test(design.region_bad_objective EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --objective volume STDOUT "^$" STDERR "^ftk_design: --objective: volume not in")
+# A fixed region: a grid of the task space, the same locations for every design; the row
+# carries its figures (a point design: measured once, of the final design).
+ftk_cli_test(design.region_grid EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --quiet --max-evaluations 5 --grid 1:1.2:3,0:0.2:3,0.5:0.5:1
+  VALUES objective=point region_locations=9)

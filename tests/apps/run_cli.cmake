@@ -19,7 +19,9 @@
 #   UNCHANGED       "|"-separated files (relative to WORKDIR) whose content the run must not change
 #   ABSENT          "|"-separated globs (relative to WORKDIR) that must match nothing after the run
 #   SAME_VALUES     "|"-separated col=FILE:col2 (FILE relative to WORKDIR): the first data row's
-#                   col must be, as text, the first data row's col2 of the CSV FILE
+#                   col must be, as text, the first data row's col2 of the CSV FILE;
+#                   col>FILE:col2: more than it, as a number; FILE1:col=FILE2:col2 (and >): col
+#                   of the CSV FILE1 (e.g. one the run wrote) instead of stdout's
 cmake_minimum_required(VERSION 3.25)
 
 if(NOT DEFINED EXPECT_RC)
@@ -129,18 +131,30 @@ function(_csv_cell text col out_var)
 endfunction()
 string(REPLACE "|" ";" _same_values "${SAME_VALUES}")
 foreach(check IN LISTS _same_values)
-  if(NOT check MATCHES "^([A-Za-z0-9_]+)=(.*):([A-Za-z0-9_]+)$")
+  if(NOT check MATCHES "^([^:=>]+:)?([A-Za-z0-9_]+)([=>])(.*):([A-Za-z0-9_]+)$")
     message(FATAL_ERROR "bad SAME_VALUES check '${check}'")
   endif()
-  set(_col "${CMAKE_MATCH_1}")
-  set(_other_file "${CMAKE_MATCH_2}")
-  set(_other_col "${CMAKE_MATCH_3}")
+  set(_mine_text "${out}")
+  if(CMAKE_MATCH_1)
+    string(REGEX REPLACE ":$" "" _mine_file "${CMAKE_MATCH_1}")
+    file(READ "${WORKDIR}/${_mine_file}" _mine_text)
+  endif()
+  set(_col "${CMAKE_MATCH_2}")
+  set(_op "${CMAKE_MATCH_3}")
+  set(_other_file "${CMAKE_MATCH_4}")
+  set(_other_col "${CMAKE_MATCH_5}")
   file(READ "${WORKDIR}/${_other_file}" _other)
-  _csv_cell("${out}" "${_col}" _mine)
+  _csv_cell("${_mine_text}" "${_col}" _mine)
   _csv_cell("${_other}" "${_other_col}" _theirs)
-  if(NOT _mine STREQUAL _theirs OR _mine STREQUAL "")
+  if(_mine STREQUAL "" OR _theirs STREQUAL "")
+    string(APPEND _failures
+      "${_col} = '${_mine}', ${_other_col} of ${_other_file} = '${_theirs}': both must be set\n")
+  elseif(_op STREQUAL "=" AND NOT _mine STREQUAL _theirs)
     string(APPEND _failures
       "${_col} = '${_mine}', expected '${_theirs}' (${_other_col} of ${_other_file})\n")
+  elseif(_op STREQUAL ">" AND NOT _mine GREATER _theirs)
+    string(APPEND _failures
+      "${_col} = ${_mine}, expected more than ${_theirs} (${_other_col} of ${_other_file})\n")
   endif()
 endforeach()
 

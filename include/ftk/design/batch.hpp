@@ -94,9 +94,11 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
       out[i] = std::move(d);
       ran[i] = true;
       ++done;
-      best = std::max(best, out[i].result.size);
+      const DesignResult& r = out[i].result;  // its figure: the size, or a region objective's
+      const double figure = r.kind == Objective::point ? r.size : r.objective;
+      best = std::max(best, figure);
       if (progress != nullptr) {
-        progress->offer_best(out[i].result.size);
+        progress->offer_best(figure);
         progress->done.fetch_add(1, std::memory_order_relaxed);
       }
       if (batch.progress) batch.progress(done, best);

@@ -10,6 +10,11 @@
 // figure decides: it is taken of every new best design whose estimate comes within
 // `locked_within` of the optimum, and of the final design.
 //
+// A region objective (DesignOptions::region, docs/theory.md §6.3) compares designs by the
+// region's figure, which is optimal at 1 − tolerance; with any region given, the final design's
+// region figures are measured once more from its DH CSV as written, so that ftk_map reports the
+// same figures for the file.
+//
 // With DesignOptions::snap the final design is put on a decimal grid first and evaluated
 // afresh — driven to a singularity again from its configuration, since the grid moves it by up
 // to half a step and a singular configuration of the old arm is not one of the new — so that
@@ -22,6 +27,7 @@
 #include "ftk/design/design_space.hpp"
 #include "ftk/design/objective.hpp"
 #include "ftk/design/types.hpp"
+#include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
@@ -36,26 +42,30 @@ class BestDesign {
   BestDesign(const SizeObjective<T, N>& objective, const DesignOptions& options)
       : objective_(&objective), options_(&options) {
     result_.optimal_size = objective.optimal_size();
+    result_.kind = objective.region().kind;
   }
 
-  double goal() const { return (1 - options_->tolerance) * result_.optimal_size; }
+  double goal() const { return (1 - options_->tolerance) * objective_->best_score(); }
   double objective() const { return result_.objective; }
   bool optimal() const { return optimal_; }
 
   /// Takes evaluation c if it scores higher than the best so far; true if it did.
   bool offer(const Evaluation<N>& c) {
-    if (!c.ok || (has_ && c.size <= result_.objective)) return false;
+    if (!c.ok || (has_ && c.score <= result_.objective)) return false;
     has_ = true;
-    result_.objective = result_.size = c.size;
+    result_.objective = c.score;
+    result_.size = c.size;
     take(c);
     if (!objective_->objective_is_bound()) {
-      optimal_ = c.size >= goal();
+      optimal_ = c.score >= goal();
     } else if (c.size >= (1 - options_->locked_within) * result_.optimal_size) {
       measure();
     } else {
       optimal_ = false;
     }
-    if (options_->progress != nullptr) options_->progress->offer_best(result_.size);
+    if (options_->progress != nullptr)
+      options_->progress->offer_best(result_.kind == Objective::point ? result_.size
+                                                                      : result_.objective);
     return true;
   }
 
@@ -78,13 +88,15 @@ class BestDesign {
     } else if (has_) {
       if (options_->snap > 0) snap();
       if (objective_->objective_is_bound() && !measured_) measure();
-      if (optimal_ && !objective_->objective_is_bound()) {
+      if (optimal_ && !objective_->objective_is_bound() &&
+          objective_->region().kind == Objective::point) {
         result_.confirmed = !options_->confirm_locked || cross_check();
         if (!result_.confirmed) {
           optimal_ = false;  // the run stopped at the goal, but the cross-check disagrees
           status = DesignStatus::no_improvement;
         }
       }
+      if (objective_->region().given() && !cut_short_) measure_region();
       if (optimal_) status = DesignStatus::optimal;
       if (cut_short_) status = DesignStatus::interrupted;
     } else {
@@ -117,9 +129,19 @@ class BestDesign {
     if (p == p_) return;
     Evaluation<N> e;
     if (!objective_->evaluate(p, q_, e, true)) return;
-    result_.objective = result_.size = e.size;
+    result_.objective = e.score;
+    result_.size = e.size;
     take(e);
-    if (!objective_->objective_is_bound()) optimal_ = e.size >= goal();
+    if (!objective_->objective_is_bound()) optimal_ = e.score >= goal();
+  }
+
+  /// The region's figures of the final design as its DH CSV reads back, so that ftk_map
+  /// reports the same for the file. A stop during the map leaves them empty and the run
+  /// `interrupted`.
+  void measure_region() {
+    const DhTable written = io::parse_dh_csv(io::format_dh_csv(result_.table), "the design");
+    result_.region = objective_->region_figures(written);
+    cut_short_ = !result_.region.has_value();
   }
 
   /// r ≥ 2: the design's size as ftk_analyze reports it, which decides whether it is optimal.

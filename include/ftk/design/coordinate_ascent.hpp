@@ -5,7 +5,8 @@
 // and repeated; one that does not is undone. A sweep without any gain halves β and measures the
 // best design so far again from new random configurations. The run stops at the optimum
 // (within a tolerance; see best_design.hpp) or at a sweep, evaluation or time budget, or when
-// asked to.
+// asked to. With a region objective (DesignOptions::region) "the size" is the region's figure:
+// the ascent compares Evaluation::score, which is the size for the source's objective.
 //
 // ftk's addition (DesignOptions::pattern_move, on by default; off gives the source's algorithm
 // exactly): a pattern move in the manner of Hooke and Jeeves. One-at-a-time steps crawl where
@@ -41,7 +42,8 @@ class CoordinateAscent {
       : baseline_(std::move(baseline)),
         space_(std::move(space)),
         options_(options),
-        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop) {}
+        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop,
+                   options_.region) {}
 
   DesignResult run() {
     RunContext<T, N> run(objective_, options_, kSalt);
@@ -132,7 +134,7 @@ class CoordinateAscent {
       Current next;
       const bool ok = a.run.evaluate(trial, a.cur.q, next);
       if (ok) a.saw(next.q);
-      if (!ok || next.size <= a.cur.size + options_.min_gain) break;
+      if (!ok || next.score <= a.cur.score + options_.min_gain) break;
       moved = true;
       if (accept(a, trial, next)) break;
     }
@@ -166,7 +168,7 @@ class CoordinateAscent {
       if (!ok && a.seen && a.seen_q != a.cur.q && !out_of_budget(a))
         ok = a.run.evaluate(trial, a.seen_q, next);
       if (ok) a.saw(next.q);
-      if (!ok || next.size <= a.cur.size + options_.min_gain) break;
+      if (!ok || next.score <= a.cur.score + options_.min_gain) break;
       moved = true;
       if (accept(a, trial, next)) break;
     }
@@ -188,7 +190,7 @@ class CoordinateAscent {
       if (!a.run.evaluate(a.best_p, a.run.random_start(), fresh)) continue;
       ++found;
       if (best.offer(fresh)) a.best_p = fresh.p;
-      if (!restart.ok || fresh.size > restart.size) restart = fresh;
+      if (!restart.ok || fresh.score > restart.score) restart = fresh;
       if (best.optimal()) break;
     }
     if (restart.ok) {

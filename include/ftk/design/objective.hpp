@@ -1,12 +1,16 @@
-// The objective every design backend maximizes (docs/theory.md §3): drive the arm with design p to
-// a singular configuration from a given start, then measure the size of the manifolds of
-// the location it reached.
+// The objective every design backend maximizes (docs/theory.md §3, §6.3): drive the arm with
+// design p to a singular configuration from a given start, then measure the size of the
+// manifolds of the location it reached — and, for a region objective, the region's figures
+// there (DesignOptions::region): the locations around that singular location, or a fixed region.
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "ftk/design/design_space.hpp"
+#include "ftk/design/types.hpp"
 #include "ftk/io/number_format.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
@@ -18,17 +22,21 @@
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/random.hpp"
+#include "ftk/region/locations.hpp"
+#include "ftk/region/map.hpp"
 
 namespace ftk::design {
 
 template <int N>
 struct Evaluation {
-  bool ok = false;                ///< a singularity was reached and measured
-  bool degenerate = false;        ///< rejected: the task Jacobian is rank-deficient everywhere
-  double size = 0;                ///< [rad]
+  bool ok = false;          ///< a singularity was reached and measured
+  bool degenerate = false;  ///< rejected: the task Jacobian is rank-deficient everywhere
+  double size = 0;          ///< [rad]
+  double score = 0;  ///< what the backends maximize: `size`, or the region's figure (score_of)
   Eigen::Matrix<double, N, 1> q;  ///< the singular configuration (joints wrapped to [-π, π))
   Eigen::VectorXd p;              ///< the design measured (clamped)
   SizeResult report;
+  std::optional<RegionSummary> region;  ///< a region objective's figures
 };
 
 template <Task T, int N>
@@ -38,13 +46,23 @@ class SizeObjective {
 
   /// `stop` ends a measure early (SizeOptions::stop); a measure it cut short is not an
   /// evaluation.
+  /// A region objective measures the point as ftk_analyze reports it (SizeMethod::standard),
+  /// whatever `measure.method`: the point's size is then a figure of the result, not a search
+  /// objective.
   SizeObjective(const DhTable& baseline, const DesignSpace& space, const SizeOptions& measure,
-                const SingularityOptions& singular, StopFlag stop = nullptr)
+                const SingularityOptions& singular, StopFlag stop = nullptr,
+                RegionObjective region = {})
       : baseline_(&baseline),
         space_(&space),
-        measure_(with_stop(measure, stop)),
+        measure_(with_stop(measure, stop, region.kind)),
         singular_(singular),
-        limits_(Model<N>(baseline), measure.limits) {}
+        limits_(Model<N>(baseline), measure.limits),
+        region_(std::move(region)) {
+    region_.map.task = T;
+    region_.map.threads = 1;
+    region_.map.stop = stop;
+    region_.map.progress = nullptr;
+  }
 
   /// The size of an optimal design: n·2π, or the sum of the joints' limit widths when the
   /// measure applies the limits (the design parameters a, d, α never change the limits).
@@ -77,12 +95,51 @@ class SizeObjective {
     // location: its manifolds would be scored from outside the workspace the joints allow.
     if (!limits_.inside(q)) return false;
     out.report = measure_size<T, N>(model, q, measure_);
-    out.size = out.report.size;
+    out.size = out.score = out.report.size;
     out.q = q;
     out.p = p;
     out.ok = std::isfinite(out.size) && !out.report.interrupted;
+    if (out.ok && region_.kind != Objective::point) {
+      DhTable at = table;
+      for (int i = 0; i < q.size(); ++i) at.rows[i].theta = q[i];
+      out.region = region_figures(at);
+      out.ok = out.region.has_value();  // a stop cut the map short: no evaluation
+      if (out.ok) out.score = score_of(*out.region);
+    }
     return out.ok;
   }
+
+  /// The region's figures of `design` at its theta column (its singular configuration), mapped
+  /// as ftk_map maps that table: the `around` locations about its tool location there, or the
+  /// fixed region. Empty when a stop cut the map short.
+  std::optional<RegionSummary> region_figures(const DhTable& design) const {
+    const Eigen::VectorXd q = design.configuration();
+    Region around;
+    if (!region_.fixed)
+      around = around_locations(tool_location(design, q), T, region_.around, region_.radius,
+                                region_.angle, region_.map.seed);
+    const Region& region = region_.fixed ? *region_.fixed : around;
+    MapOptions o = region_.map;
+    o.reference = q;
+    const MapResult map = map_locations<T, N>(Model<N>(design), q, region, o);
+    if (map.interrupted) return std::nullopt;
+    return map.summary;
+  }
+
+  /// The region objective's figure of a summary. Unreachable locations count as 0, so that a
+  /// design cannot raise it by losing reach: with every location reachable it is the mean
+  /// fraction (Objective::region) or the fault-tolerant fraction (region_ft).
+  double score_of(const RegionSummary& s) const {
+    if (s.measured == 0) return 0;
+    if (region_.kind == Objective::region_ft)
+      return static_cast<double>(s.fault_tolerant) / s.measured;
+    return s.mean_fraction.value_or(0) * s.reachable / s.measured;
+  }
+
+  /// The best figure an objective can have: the optimal size, or 1 for a region objective.
+  double best_score() const { return region_.kind == Objective::point ? optimal_size() : 1.0; }
+
+  const RegionObjective& region() const { return region_; }
 
   /// Whether the arm's task Jacobian reaches rank m anywhere. A design that loses rank
   /// everywhere (all joint axes parallel, say: a planar arm asked for a spatial task) has
@@ -103,9 +160,11 @@ class SizeObjective {
   }
 
   /// Whether the objective is a lower bound on the design's size rather than the size itself:
-  /// the eq. 7 estimate, the default for redundancy ≥ 2 (see best_design.hpp).
+  /// the eq. 7 estimate, the default for redundancy ≥ 2 (see best_design.hpp). A region
+  /// objective is its own figure.
   bool objective_is_bound() const {
-    return baseline_->dof() - TaskTraits<T>::m >= 2 && measure_.method == SizeMethod::eq7;
+    return region_.kind == Objective::point && baseline_->dof() - TaskTraits<T>::m >= 2 &&
+           measure_.method == SizeMethod::eq7;
   }
 
   /// The size of a design at its singular configuration (its θ column) as ftk_analyze reports
@@ -123,8 +182,9 @@ class SizeObjective {
   const DhTable& baseline() const { return *baseline_; }
 
  private:
-  static SizeOptions with_stop(SizeOptions o, StopFlag stop) {
+  static SizeOptions with_stop(SizeOptions o, StopFlag stop, Objective kind) {
     o.stop = stop;
+    if (kind != Objective::point) o.method = SizeMethod::standard;
     return o;
   }
 
@@ -133,6 +193,7 @@ class SizeObjective {
   SizeOptions measure_;
   SingularityOptions singular_;
   JointLimits limits_;
+  RegionObjective region_;
 };
 
 }  // namespace ftk::design

@@ -2,12 +2,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/progress.hpp"
+#include "ftk/region/map.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk::design {
@@ -31,6 +33,41 @@ inline const char* to_string(DesignStatus s) {
       {DesignStatus::not_redundant, "not-redundant"}};
   return ftk::detail::name_of(kNames, s);
 }
+
+/// What a design maximizes (docs/theory.md §6.3): the size at its singular location (the
+/// source's objective), or a figure of a region of locations (RegionObjective).
+enum class Objective {
+  point,      ///< the size of the manifolds at the design's singular location
+  region,     ///< the mean fraction size/optimal over the region's reachable locations
+  region_ft,  ///< the fault-tolerant fraction of the region's reachable locations
+};
+
+inline const char* to_string(Objective o) {
+  static constexpr ftk::detail::EnumName<Objective> kNames[] = {
+      {Objective::point, "point"},
+      {Objective::region, "region"},
+      {Objective::region_ft, "region-ft"}};
+  return ftk::detail::name_of(kNames, o);
+}
+
+/// The region of a region objective, and of the region figures a design's result carries
+/// (with Objective::point too, when a region is given: they are then measured once, of the
+/// final design). Either `around` locations that move with the design — drawn as
+/// around_locations(x*, task, around, radius, angle, map.seed) about its singular location x*,
+/// the same offsets for every design — or a `fixed` region of the task space.
+struct RegionObjective {
+  Objective kind = Objective::point;
+  std::optional<Region> fixed;  ///< locations fixed in the task space (a grid, a file)
+  int around = 0;               ///< > 0: this many locations about the singular location
+  double radius = 0;            ///< [m]
+  double angle = 0;             ///< [rad], pose and orientation tasks
+  /// The measure at each location, as ftk_map's (its seed also draws the `around` offsets). Its
+  /// task, reference, threads, stop and progress are the designer's: a design's locations are
+  /// mapped on the thread of its restart, from its singular configuration.
+  MapOptions map;
+
+  bool given() const { return fixed.has_value() || around > 0; }
+};
 
 struct DesignOptions {
   /// The objective: for r ≥ 2 the eq. 7 estimate by default (SizeMethod::eq7), or the
@@ -67,6 +104,8 @@ struct DesignOptions {
   StopFlag stop = nullptr;  ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
   /// Counters for a watcher (ftk/progress.hpp): evaluations, restarts done of total, best size.
   Progress* progress = nullptr;
+  /// The objective and its region (default: the size at the singular location, no region).
+  RegionObjective region;
 };
 
 struct DesignResult {
@@ -74,7 +113,8 @@ struct DesignResult {
   DhTable table;      ///< the best design; its theta column is the singular configuration measured
   SizeResult report;  ///< its size as ftk_analyze reports it (r ≥ 2: locked ∪ eq. 7)
   double size = 0;    ///< report.size
-  double objective = 0;  ///< what the backend maximized (r ≥ 2 by default: the eq. 7 estimate)
+  double objective = 0;  ///< what the backend maximized (r ≥ 2 by default: the eq. 7 estimate;
+                         ///< a region objective: the region's figure)
   double optimal_size = 0;
   long evaluations = 0;
   int sweeps = 0;
@@ -82,6 +122,11 @@ struct DesignResult {
   bool confirmed = false;  ///< the locked-joint measure agreed with an optimal size
   bool measured = false;   ///< some design was measured; false: size, report, fraction are no
                            ///< figures (status failed, or a stop cut the first measure short)
+  /// With a region (DesignOptions::region): the region's figures of the design as written (its
+  /// DH CSV read back), the figures ftk_map reports for it. Empty without a region, or when a
+  /// stop cut them short.
+  std::optional<RegionSummary> region;
+  Objective kind = Objective::point;  ///< what `objective` is the figure of
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
 

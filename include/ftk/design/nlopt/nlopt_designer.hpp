@@ -139,7 +139,8 @@ class NloptDesigner {
         space_(std::move(space)),
         options_(options),
         algorithm_(algorithm),
-        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop) {}
+        objective_(baseline_, space_, options_.measure, options_.singular, options_.stop,
+                   options_.region) {}
 
   NloptDesigner(DhTable baseline, DesignSpace space, DesignOptions options,
                 std::string_view algorithm)
@@ -308,7 +309,7 @@ class NloptDesigner {
     if (!run_->evaluate(p, q_, e)) return kFailedSize;
     q_ = e.q;  // the next evaluation drives from where the arm stood
     if (best.offer(e)) best_p_ = e.p;
-    return e.size;
+    return e.score;
   }
 
   static constexpr double kInitialStep = 0.1;  ///< scaled units: 0.1·max_length, 18°
