@@ -56,7 +56,20 @@ class BestDesign {
       optimal_ = false;
     }
     if (options_->progress != nullptr) options_->progress->offer_best(result_.size);
+    if (!result_.history.empty() && result_.history.back().value == c.size)
+      result_.history.back().best = result_.objective;
     return true;
+  }
+
+  /// Appends evaluation `index` (1-based) to the history (DesignOptions::record_history), with
+  /// the best value so far; offer() updates that when it takes the evaluation.
+  void record(long index, const Evaluation<N>& e) {
+    if (!options_->record_history) return;
+    HistoryEntry h;
+    h.evaluation = index;
+    if (e.ok) h.value = e.size;
+    if (has_) h.best = result_.objective;
+    result_.history.push_back(h);
   }
 
   /// Records a design that could not be measured at all (the result is then `failed`).

@@ -83,10 +83,14 @@ class RunContext {
   Budget& budget() { return budget_; }
   BestDesign<T, N>& best() { return best_; }
 
-  /// Measures design p from q_start (see SizeObjective::evaluate); every call counts.
+  /// Measures design p from q_start (see SizeObjective::evaluate); every call counts and is
+  /// recorded in the history (BestDesign::record). A backend offers an evaluation to best()
+  /// right after making it, before the next one, so that the history's best column is right.
   bool evaluate(const Eigen::VectorXd& p, const JointVector& q_start, Evaluation<N>& out) {
     budget_.count_evaluation();
-    return objective_->evaluate(p, q_start, out);
+    const bool ok = objective_->evaluate(p, q_start, out);
+    best_.record(budget_.evaluations(), out);
+    return ok;
   }
 
   JointVector random_start() { return objective_->random_start(rng_); }

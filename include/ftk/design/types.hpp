@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/kinematics/dh_table.hpp"
@@ -67,6 +69,20 @@ struct DesignOptions {
   StopFlag stop = nullptr;  ///< set to interrupt (e.g. from SIGINT); ftk/stop_flag.hpp
   /// Counters for a watcher (ftk/progress.hpp): evaluations, restarts done of total, best size.
   Progress* progress = nullptr;
+  /// Keep DesignResult::history, one entry per evaluation. Off, a campaign of many long
+  /// restarts holds no per-evaluation record; on or off, the designs are the same.
+  bool record_history = true;
+};
+
+/// One evaluation of the objective in a design run (docs/theory.md §3.7, "History"), in the
+/// order the backend made them. `value` is what the backend maximizes (the size, eq. 7's
+/// estimate for r ≥ 2 by default), named generically so that any objective fits.
+struct HistoryEntry {
+  long evaluation = 0;          ///< 1 .. DesignResult::evaluations
+  std::optional<double> value;  ///< the objective measured; none: no singularity was reached
+                                ///< (or a stop cut the measure short)
+  std::optional<double> best;   ///< the best value of the run once this evaluation was
+                                ///< offered; none until a first design was measured
 };
 
 struct DesignResult {
@@ -82,6 +98,10 @@ struct DesignResult {
   bool confirmed = false;  ///< the locked-joint measure agreed with an optimal size
   bool measured = false;   ///< some design was measured; false: size, report, fraction are no
                            ///< figures (status failed, or a stop cut the first measure short)
+  /// Every evaluation of the run (DesignOptions::record_history; empty when off): entry k is
+  /// evaluation k + 1. The final best is `objective` unless DesignOptions::snap moved the design
+  /// (its re-measure is not an evaluation of the search).
+  std::vector<HistoryEntry> history;
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
 
