@@ -430,6 +430,16 @@ struct CommonOptions {
   }
 };
 
+/// Whether `x` and `y` name the same file, existing or not (the same path once made absolute
+/// and normal, or the same file by another name: a symbolic or hard link).
+inline bool same_file(const std::string& x, const std::string& y) {
+  namespace fs = std::filesystem;
+  std::error_code ec_x, ec_y, ec_same;
+  const fs::path px = fs::weakly_canonical(fs::absolute(x, ec_x), ec_x);
+  const fs::path py = fs::weakly_canonical(fs::absolute(y, ec_y), ec_y);
+  return (!ec_x && !ec_y && px == py) || fs::equivalent(x, y, ec_same);
+}
+
 /// Throws UsageError when the output `path` of `option` is the input file `input` (`what`
 /// names it: the robot file, ftk_map's locations file): the same path, or the same file by
 /// another name (a symbolic or hard link). With `replaced_directory` (--out-dir, which replaces

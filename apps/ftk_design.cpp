@@ -54,11 +54,42 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"limits", "-", "on with --limits, or --urdf without --no-limits; else off"},
 };
 
-/// The --help footer: the columns of the result.
+/// The columns of --history. The value is what the designer maximizes: the size (eq. 7's
+/// estimate for redundancy >= 2 with --measure eq7), named once here.
+constexpr const char* kHistoryValue = "size_rad";
+constexpr const char* kHistoryBest = "best_size_rad";
+const std::vector<ftk::app::ColumnDoc> kHistoryColumns = {
+    {"design", "-", "1..restarts, as in the result"},
+    {"evaluation", "-", "1..evaluations of that design's restart, in the order made"},
+    {kHistoryValue, "rad",
+     "the objective measured (the size; --measure eq7: the eq. 7 estimate); empty: no "
+     "singularity reached"},
+    {kHistoryBest, "rad", "the best objective of the restart after it; empty: none yet"},
+};
+
+/// The --help footer: the columns of the result and of --history.
 std::string columns_footer() {
   return ftk::app::columns_help(
-      "Columns (one row per design; CSV header = JSON keys; i = 1..n; empty / null: not computed):",
-      kColumns);
+             "Columns (one row per design; CSV header = JSON keys; i = 1..n; empty / null: not "
+             "computed):",
+             kColumns) +
+         ftk::app::columns_help("Columns of --history FILE (CSV, one row per evaluation):",
+                                kHistoryColumns);
+}
+
+/// --history: every evaluation of every design's restart, in design order (docs/theory.md
+/// §3.7, "History").
+std::string format_history(const std::vector<ftk::design::BatchDesign>& designs) {
+  std::string s = std::string("design,evaluation,") + kHistoryValue + "," + kHistoryBest + "\n";
+  const auto cell = [](const std::optional<double>& x) {
+    return x ? ftk::app::number_cell(*x) : std::string();
+  };
+  for (const ftk::design::BatchDesign& d : designs) {
+    const std::string design = std::to_string(d.restart + 1) + ",";
+    for (const ftk::design::HistoryEntry& h : d.result.history)
+      s += design + std::to_string(h.evaluation) + "," + cell(h.value) + "," + cell(h.best) + "\n";
+  }
+  return s;
 }
 
 /// The --backend names: coordinate, then the NLopt algorithms of this build, in that order.
@@ -77,9 +108,10 @@ struct Cli {
   static constexpr const char* kUsageErrors =
       "bad option, no --dh or --urdf, bad --task, --free/--fix\n"
       "     that leave nothing to change, --restart beyond --restarts, --convention with\n"
-      "     --urdf, --limits with --no-limits, an output path that is the input file";
+      "     --urdf, --limits with --no-limits, an output path that is the input file\n"
+      "     (or --history that is --out)";
   ftk::app::CommonOptions common;
-  std::string out_path, out_dir;
+  std::string out_path, out_dir, history_path;
   int backend = -1;  ///< index into backend_choices(); -1: default_backend()
   std::vector<std::string> free{"a", "d", "alpha"}, fix;
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
@@ -143,6 +175,10 @@ struct Cli {
     add_backend_option(app);
     app.add_option("--out", out_path,
                    "Write the result here (atomically) instead of standard output")
+        ->type_name("FILE");
+    app.add_option("--history", history_path,
+                   "Write every evaluation's objective and the best so far as CSV (columns "
+                   "below; atomically): the convergence of each design")
         ->type_name("FILE");
     app.add_option("--out-dir", out_dir,
                    "Also write each design as design_K.csv and design_K.urdf here")
@@ -236,6 +272,7 @@ struct Cli {
     o.measure.manifolds.seed = common.seed;
     o.measure.limits = common.limits_on();
     o.stop = stop;
+    o.record_history = !history_path.empty();
     if (restart > 0 && restarts_option->count() > 0 && restart > restarts)
       throw ftk::app::UsageError("--restart " + std::to_string(restart) + " is beyond --restarts " +
                                  std::to_string(restarts));
@@ -333,6 +370,12 @@ int run(const Cli& cli, const char* argv0) {
   ftk::app::check_output_path("--out-dir", cli.out_dir, robot.file, true);
   ftk::app::check_output_writable("--out", cli.out_path);
   ftk::app::check_output_writable("--out-dir", cli.out_dir, true);
+  ftk::app::check_output_path("--history", cli.history_path, robot.file);
+  if (!cli.history_path.empty() && !cli.out_path.empty() &&
+      ftk::app::same_file(cli.history_path, cli.out_path))
+    throw ftk::app::UsageError("--history: " + cli.history_path + " is also --out " + cli.out_path +
+                               "; name two files");
+  ftk::app::check_output_writable("--history", cli.history_path);
   ftk::DhTable& table = robot.table;
   if (!ftk::Model<>(table).all_revolute())
     throw ftk::InvalidArgument(robot.file + ": ftk_design needs revolute joints only");
@@ -361,6 +404,7 @@ int run(const Cli& cli, const char* argv0) {
   for (const ftk::design::BatchDesign& design : designs)
     rows.push_back(design_row(design, table.dof(), backend, cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
+  if (!cli.history_path.empty()) ftk::app::write_output(cli.history_path, format_history(designs));
   ftk::app::write_output(cli.out_path, ftk::app::format_rows(cli.format, rows, false));
   if (!cli.quiet)
     std::cerr << ftk::app::design_summary("ftk_design", robot,

@@ -590,6 +590,34 @@ ftk_cli_test(analyze.trace_parent_missing RC 4 TIMEOUT 0.5
   ARGS --dh "${_baselines}/8dof.csv" --trace no/such/trace.csv
   STDOUT "^$" STDERR "^ftk_analyze: --trace: no/such/trace\\.csv: error: cannot write there: the directory no/such does not exist\n$")
 
+# ---- --history: every evaluation of every restart (docs/theory.md §3.7, "History") ----------------
+# Two restarts of 5 evaluations each: 5 rows per design, numbered 1..5 in order. The first
+# evaluation of restart 1 is the baseline from its table configuration, which reaches a
+# singularity, so its value and best are figures; restart 2 may start where no singularity is
+# reached (empty cells), but ends with a best (the row's size is a figure). The python tests
+# check the values (best non-decreasing, the running best of the values offered).
+set(_num "[0-9][-+.e0-9]*")
+set(_cell "[-+.e0-9]*")  # a number or empty (CMake regexes take few groups)
+ftk_cli_test(design.history EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --restarts 2 --max-evaluations 5 --quiet --history h.csv
+  VALUES design=1 evaluations=5 FILE h.csv
+  FILE_MATCHES "^design,evaluation,size_rad,best_size_rad\n1,1,${_num},${_num}\n1,2,${_cell},${_num}\n1,3,${_cell},${_num}\n1,4,${_cell},${_num}\n1,5,${_cell},${_num}\n2,1,${_cell},${_cell}\n2,2,${_cell},${_cell}\n2,3,${_cell},${_cell}\n2,4,${_cell},${_cell}\n2,5,${_cell},${_num}\n$")
+# Recording the history changes no design: the rows are those of the same run without it.
+ftk_cli_test(design.history_same_designs EXE "${_design}"
+  ARGS --dh "${_baselines}/4dof.csv" --restarts 2 --max-evaluations 30 --quiet --history h.csv
+  SAME_AS --dh "${_baselines}/4dof.csv" --restarts 2 --max-evaluations 30 --quiet
+  IGNORE time_s)
+ftk_cli_test(design.history_is_out EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --out d.csv --history ./d.csv
+  STDOUT "^$" STDERR "^ftk_design: --history: \\./d\\.csv is also --out d\\.csv; name two files\n")
+ftk_cli_test(design.history_is_input EXE "${_design}" RC 2 ARGS --dh arm.csv --history ./arm.csv
+  COPY "${_baselines}/4dof.csv=${_cli_work}/design.history_is_input/arm.csv" UNCHANGED arm.csv
+  STDOUT "^$" STDERR "^ftk_design: --history: \\./arm\\.csv is the robot file")
+# Checked before the work, as --out is: exit 4 within the TIMEOUT.
+ftk_cli_test(design.history_parent_missing EXE "${_design}" RC 4 TIMEOUT 0.5
+  ARGS --dh "${_baselines}/8dof.csv" --quiet --history no/such/h.csv
+  STDOUT "^$" STDERR "^ftk_design: --history: no/such/h\\.csv: error: cannot write there: the directory no/such does not exist\n$")
+
 # ---- interrupts: SIGINT or SIGTERM stops a run (exit 5, the designs so far written whole, the
 # ones under way with status interrupted and their size so far), a second SIGINT exits at once
 # (130, nothing written). The 8-joint baseline with 4 restarts of the coordinate ascent runs for
