@@ -15,6 +15,7 @@
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
 #include <Eigen/Core>
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -39,6 +41,8 @@
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/region/locations.hpp"
+#include "ftk/region/map.hpp"
 #include "ftk/version.hpp"
 #ifdef FTK_PYTHON_HAVE_URDF
 #include "ftk/urdf/urdf.hpp"
@@ -428,10 +432,36 @@ Trace make_trace(ftk::AnalyzeResult report) {
 
 // ---- design --------------------------------------------------------------------------------
 
+/// A design run's history as arrays (DesignResult::history): one entry per evaluation.
+struct History {
+  Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1> evaluation;
+  Eigen::VectorXd value, best;  ///< NaN: no figure (no singularity reached; no best yet)
+  std::vector<bool> improved;   ///< the evaluation became the best
+
+  explicit History(const std::vector<ftk::design::HistoryEntry>& h) {
+    const auto k = static_cast<Eigen::Index>(h.size());
+    evaluation.resize(k);
+    value.resize(k);
+    best.resize(k);
+    improved.resize(h.size());
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const ftk::design::HistoryEntry& e = h[static_cast<std::size_t>(i)];
+      evaluation[i] = e.evaluation;
+      value[i] = e.value.value_or(std::nan(""));
+      best[i] = e.best.value_or(std::nan(""));
+      const bool had = i > 0 && h[static_cast<std::size_t>(i - 1)].best.has_value();
+      improved[static_cast<std::size_t>(i)] =
+          e.best && (!had || *e.best > *h[static_cast<std::size_t>(i - 1)].best);
+    }
+  }
+  History() = default;
+};
+
 struct Design {
   ftk::design::BatchDesign batch;
   std::string backend;
   ftk::AnalyzeResult report;  // kinematics at the design's configuration, and its size
+  History history;
 };
 
 std::string default_backend(const ftk::DhTable& table, const std::optional<ftk::Task>& task) {
@@ -536,10 +566,219 @@ std::vector<Design> run_design(const ftk::DhTable& baseline, const std::optional
       x.report = ftk::analyze(t, t.configuration(), kin);
       if (b.result.measured) x.report.size = b.result.report;
     }
+    x.history = History(b.result.history);
     x.batch = std::move(b);
     out.push_back(std::move(x));
   }
   return out;
+}
+
+// ---- map -----------------------------------------------------------------------------------
+
+/// map()'s result: MapResult with its locations as arrays (ftk_map's rows) and the grid the
+/// region was laid on, if any.
+struct Map {
+  ftk::MapResult result;
+  double tolerance = 0;
+  std::string region;  ///< how ftk_map's summary names it
+  std::optional<std::vector<std::tuple<double, double, int>>> grid;  ///< (lo, hi, count) per axis
+  MatrixR positions, quaternions, ranges, q;
+  Eigen::VectorXd size, fraction, min_cond;
+  Eigen::VectorXi manifolds;
+  std::vector<bool> reachable, fault_tolerant, complete, warm;
+  std::vector<std::vector<bool>> joint_fault_tolerant;
+};
+
+/// The unit quaternion (w, x, y, z) of R with qw >= 0 (at qw = 0 the first non-zero entry
+/// positive), as ftk_map writes it (apps/cli.hpp, canonical_quaternion).
+Eigen::Vector4d canonical_quaternion(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  Eigen::Vector4d c(q.w(), q.x(), q.y(), q.z());
+  for (int k = 0; k < 4; ++k) {
+    if (c[k] == 0) continue;
+    if (c[k] < 0) c = -c;
+    break;
+  }
+  return c;
+}
+
+Map make_map(ftk::MapResult result, double tolerance) {
+  Map m;
+  const auto k = static_cast<Eigen::Index>(result.locations.size());
+  const int n = result.dof;
+  const double nan = std::nan("");
+  m.positions.resize(k, 3);
+  m.quaternions.resize(k, 4);
+  m.ranges = MatrixR::Constant(k, n, nan);
+  m.q = MatrixR::Constant(k, n, nan);
+  m.size = Eigen::VectorXd::Constant(k, nan);
+  m.fraction = m.size;
+  m.min_cond = m.size;
+  m.manifolds = Eigen::VectorXi::Zero(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const ftk::LocationResult& r = result.locations[static_cast<std::size_t>(i)];
+    m.positions.row(i) = r.location.translation().transpose();
+    m.quaternions.row(i) = canonical_quaternion(r.location.linear()).transpose();
+    m.reachable.push_back(r.reachable);
+    m.fault_tolerant.push_back(r.fault_tolerant);
+    m.warm.push_back(r.warm);
+    m.complete.push_back(!r.reachable || r.size.complete);
+    std::vector<bool> joints(static_cast<std::size_t>(n), false);
+    if (r.reachable) {
+      m.size[i] = r.size.size;
+      m.fraction[i] = r.fraction();
+      m.min_cond[i] = r.size.min_cond;  // inf where no point was regular: made NaN below
+      if (!std::isfinite(m.min_cond[i])) m.min_cond[i] = nan;
+      m.manifolds[i] = r.size.manifolds;
+      for (int j = 0; j < n; ++j) {
+        m.ranges(i, j) = r.size.ranges[j];
+        m.q(i, j) = r.q[j];
+        joints[static_cast<std::size_t>(j)] = r.joint_fault_tolerant[static_cast<std::size_t>(j)];
+      }
+    }
+    m.joint_fault_tolerant.push_back(std::move(joints));
+  }
+  m.tolerance = tolerance;
+  m.result = std::move(result);
+  return m;
+}
+
+/// A numpy bool array of flags, shape (k,) or (k, n).
+nb::object bool_array(const std::vector<bool>& flags) {
+  return numpy().attr("array")(std::vector<int>(flags.begin(), flags.end()), "dtype"_a = "bool");
+}
+nb::object bool_matrix(const std::vector<std::vector<bool>>& rows, int n) {
+  std::vector<int> flat;
+  for (const std::vector<bool>& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+  return numpy()
+      .attr("array")(flat, "dtype"_a = "bool")
+      .attr("reshape")(static_cast<int>(rows.size()), n);
+}
+
+/// The grid of map(grid=...): ftk_map's text X0:X1:NX,Y0:Y1:NY[,Z0:Z1:NZ], or a sequence of
+/// (lo, hi, count) per axis, which is written as that text (round-trip precision) and parsed
+/// the same way, so that both are checked alike.
+ftk::Grid grid_arg(nb::handle grid) {
+  std::string text;
+  if (nb::isinstance<nb::str>(grid)) {
+    text = nb::cast<std::string>(grid);
+  } else {
+    for (nb::handle axis : grid) {
+      if (nb::len(axis) != 3) invalid("grid: each axis is (lo, hi, count)");
+      const double lo = nb::cast<double>(axis[0]), hi = nb::cast<double>(axis[1]);
+      const int count = nb::cast<int>(axis[2]);
+      text += (text.empty() ? "" : ",") + ftk::io::format_double(lo) + ":" +
+              ftk::io::format_double(hi) + ":" + std::to_string(count);
+    }
+  }
+  try {
+    return ftk::parse_grid(text);
+  } catch (const ftk::InvalidArgument& e) {
+    invalid(std::string("grid: ") + e.what());
+  }
+}
+
+/// The locations of map(locations=...): a path to a locations CSV (as ftk_map --locations), or
+/// an array of rows x, y, z [m] or x, y, z, qw, qx, qy, qz, written as that CSV and parsed
+/// (ParseError lines are the rows, 1-based).
+ftk::Region locations_arg(nb::handle locations, const Eigen::Matrix3d& R) {
+  if (nb::isinstance<nb::str>(locations) ||
+      nb::hasattr(locations, "__fspath__"))  // str or os.PathLike
+    return ftk::read_locations_csv(
+        nb::cast<std::string>(nb::str(nb::module_::import_("os").attr("fspath")(locations))), R);
+  nb::object a = numpy().attr("asarray")(locations, "dtype"_a = "float64");
+  const int ndim = nb::cast<int>(a.attr("ndim"));
+  if (ndim != 2)
+    invalid("locations must be a file or an array of shape (k, 3) or (k, 7), got ndim " +
+            std::to_string(ndim));
+  const MatrixR rows = nb::cast<MatrixR>(numpy().attr("ascontiguousarray")(a));
+  if (rows.cols() != 3 && rows.cols() != 7)
+    invalid("locations must have 3 (x, y, z) or 7 (x, y, z, qw, qx, qy, qz) columns, got " +
+            std::to_string(rows.cols()));
+  std::string text;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    for (Eigen::Index c = 0; c < rows.cols(); ++c)
+      text += (c ? "," : "") +
+              (std::isfinite(rows(i, c)) ? ftk::io::format_double(rows(i, c)) : std::string("nan"));
+    text += "\n";
+  }
+  return ftk::parse_locations_csv(text, "<locations>", R);
+}
+
+Map run_map(const ftk::DhTable& table, const OptionalArray& q, nb::handle grid,
+            nb::handle locations, std::optional<int> around, double radius, double angle_deg,
+            std::optional<int> sample, const OptionalArray& orientation_deg,
+            const std::optional<std::string>& task, bool limits, double tolerance, int ik_starts,
+            int warm_starts, bool warm, std::uint64_t seed, int threads) {
+  const int given =
+      !grid.is_none() + !locations.is_none() + around.has_value() + sample.has_value();
+  if (given != 1) invalid("map needs exactly one of grid, locations, around, sample");
+  if (!(tolerance >= 0 && tolerance <= 0.5)) invalid("tolerance must lie in [0, 0.5]");
+  if (ik_starts < 0 || warm_starts < 0) invalid("ik_starts and warm_starts must be >= 0");
+  if (threads < 1) invalid("threads must be >= 1");
+  if (!(radius >= 0) || !std::isfinite(radius)) invalid("radius must be finite and >= 0");
+  if (!(angle_deg >= 0 && angle_deg <= 180)) invalid("angle_deg must lie in [0, 180]");
+  if (around && (*around < 1 || *around > ftk::kMaxLocations))
+    invalid("around must lie in 1..1000000");
+  if (sample && (*sample < 1 || *sample > ftk::kMaxLocations))
+    invalid("sample must lie in 1..1000000");
+  if (!around && (radius != 0 || angle_deg != 0)) invalid("radius and angle_deg go with around");
+  const Eigen::VectorXd reference = configuration_arg(table, q);
+  const ftk::Task t = ftk::detail::resolve_task(table, task_arg(task));
+  // As ftk_map's Cli::region and Cli::options.
+  const Eigen::Isometry3d at = ftk::tool_location(table, reference);
+  Eigen::Matrix3d R = at.linear();
+  if (orientation_deg) {
+    const Eigen::VectorXd rpy = vector_arg(orientation_deg->value, "orientation_deg");
+    if (rpy.size() != 3 || !rpy.allFinite())
+      invalid("orientation_deg takes 3 finite angles (roll, pitch, yaw)");
+    R = ftk::xyz_rpy(0, 0, 0, ftk::deg_to_rad(rpy[0]), ftk::deg_to_rad(rpy[1]),
+                     ftk::deg_to_rad(rpy[2]))
+            .linear();
+  }
+  Map out;
+  ftk::Region region;
+  if (!grid.is_none()) {
+    const ftk::Grid g = grid_arg(grid);
+    try {
+      region = ftk::grid_locations(g, t, R);
+    } catch (const ftk::InvalidArgument& e) {
+      invalid(std::string("grid: ") + e.what());
+    }
+    std::vector<std::tuple<double, double, int>> axes;
+    for (const ftk::GridAxis& a : g.axes) axes.emplace_back(a.lo, a.hi, a.count);
+    out.grid = std::move(axes);
+    out.region = "grid (" + std::to_string(g.count()) + " locations)";
+  } else if (!locations.is_none()) {
+    region = locations_arg(locations, R);
+    out.region = std::to_string(region.size()) + " locations";
+  } else if (sample) {
+    region = ftk::sample_locations(table, *sample, seed, limits);
+    out.region = "the tool locations of " + std::to_string(*sample) + " random configurations";
+  } else {
+    region = ftk::around_locations(at, t, *around, radius, ftk::deg_to_rad(angle_deg), seed);
+    out.region = std::to_string(*around) + " locations around the reference location";
+  }
+  ftk::MapOptions o;
+  o.task = t;
+  o.reference = reference;
+  o.tolerance = tolerance;
+  o.seed = seed;
+  o.threads = threads;
+  o.warm_start = warm;
+  o.warm_ik_starts = warm_starts;
+  o.size.limits = limits;
+  o.size.manifolds.ik_starts = ik_starts;
+  o.size.manifolds.seed = o.size.locked.seed = o.size.eq7.seed = seed;
+  ftk::MapResult result = interruptible([&](ftk::StopFlag stop) {
+    o.stop = stop;
+    return ftk::map_region(table, region, o);
+  });
+  Map m = make_map(std::move(result), tolerance);
+  m.grid = std::move(out.grid);
+  m.region = std::move(out.region);
+  return m;
 }
 
 // ---- docs ----------------------------------------------------------------------------------
@@ -586,6 +825,26 @@ constexpr const char* kDesignDoc =
     "sweep that gained.\n\n"
     "Releases the GIL; Ctrl-C stops it and raises KeyboardInterrupt. Returns a list of Design,\n"
     "one per restart that ran (near-duplicates once), ordered by restart.";
+
+constexpr const char* kMapDoc =
+    "Maps fault tolerance over a task region (docs/theory.md §6, \"Regions\"), as `ftk_map\n"
+    "--dh FILE` does: at every location an IK start reaches it (else it is unreachable), the\n"
+    "size of its self-motion manifolds is measured there, and it is fault tolerant when the\n"
+    "size reaches (1 - tolerance) * optimum.\n\n"
+    "The region, exactly one of: grid: ftk_map's 'X0:X1:NX,Y0:Y1:NY,Z0:Z1:NZ' [m] (planar: two\n"
+    "axes) or a sequence of (lo, hi, count) per axis, location ix + NX*(iy + NY*iz); locations:\n"
+    "a locations CSV file (rows x,y,z[,qw,qx,qy,qz]) or an array of such rows, shape (k, 3) or\n"
+    "(k, 7); around=K: K seeded locations within radius [m] (and angle_deg) of the tool location\n"
+    "at q; sample=K: the tool locations of K seeded random configurations.\n\n"
+    "q: the reference configuration [rad] (default: the table's), the first IK start at every\n"
+    "location, the centre of around and the orientation of the grid and of 3-column locations\n"
+    "unless orientation_deg (roll, pitch, yaw; URDF's fixed axes) is given. task, limits, seed:\n"
+    "as measure(). tolerance: tau. ik_starts: random IK starts looking for further manifolds at\n"
+    "a location; warm_starts: at a location measured from its predecessor's solutions "
+    "(warm=False:\n"
+    "every location cold, as measure() there). threads: worker threads (the result does not\n"
+    "depend on it).\n\n"
+    "Releases the GIL; Ctrl-C stops it and raises KeyboardInterrupt. Returns a Map.";
 
 }  // namespace
 
@@ -987,6 +1246,21 @@ NB_MODULE(_ftk, m) {
           "sigma_ratio", [](const ftk::FindSingularityResult& r) { return r.drive.sigma_ratio; },
           "The rank-th smallest sigma over sigma_1 at q.");
 
+  nb::class_<History>(m, "History",
+                      "A design run's history (docs/theory.md §3.7, \"History\"): one entry per\n"
+                      "evaluation of the objective, in the order the backend made them.")
+      .def_ro("evaluation", &History::evaluation, "1..evaluations, (k,) int64.")
+      .def_ro("value", &History::value,
+              "The objective the evaluation measured (the size [rad]; eq. 7's estimate for\n"
+              "redundancy >= 2 by default); NaN where no singularity was reached. (k,) float64.")
+      .def_ro("best", &History::best,
+              "The run's best objective after the evaluation; NaN before the first measured\n"
+              "design. Non-decreasing. (k,) float64.")
+      .def_prop_ro(
+          "improved", [](const History& h) { return bool_array(h.improved); },
+          "Where the evaluation became the best (best rose), (k,) bool.")
+      .def("__len__", [](const History& h) { return static_cast<std::size_t>(h.value.size()); });
+
   nb::class_<Design>(m, "Design",
                      "One design of design(): the robot found (standing at the singular\n"
                      "configuration measured) and its figures, as a row of ftk_design.")
@@ -1051,12 +1325,129 @@ NB_MODULE(_ftk, m) {
           },
           "The design's Report at its configuration: kinematics, ranges, arcs (None when\n"
           "not-redundant).")
+      .def_ro("history", &Design::history,
+              "Every evaluation of the restart: its History (len == evaluations).")
       .def("__repr__", [](const Design& d) {
         return "Design(design=" + std::to_string(d.batch.restart + 1) + ", status='" +
                ftk::design::to_string(d.batch.result.status) + "', size=" +
                (d.batch.result.measured ? ftk::io::format_double(d.batch.result.size) : "None") +
                ", optimal_size=" + ftk::io::format_double(d.batch.result.optimal_size) + ")";
       });
+
+  nb::class_<ftk::RegionSummary>(
+      m, "RegionSummary",
+      "The region's figures over its measured locations (ftk_map --summary); a share of\n"
+      "nothing is None.")
+      .def_ro("locations", &ftk::RegionSummary::locations, "Locations in the region.")
+      .def_ro("measured", &ftk::RegionSummary::measured, "Measured whole (all of them).")
+      .def_ro("reachable", &ftk::RegionSummary::reachable, "Reachable locations.")
+      .def_ro("fault_tolerant", &ftk::RegionSummary::fault_tolerant,
+              "Reachable locations that are fault tolerant.")
+      .def_ro("reachability", &ftk::RegionSummary::reachability, "reachable / measured.")
+      .def_ro("fault_tolerant_fraction", &ftk::RegionSummary::fault_tolerant_fraction,
+              "fault_tolerant / reachable.")
+      .def_prop_ro(
+          "joint_fractions",
+          [](const ftk::RegionSummary& s) -> std::optional<Eigen::VectorXd> {
+            if (s.joint_fractions.empty()) return std::nullopt;
+            return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
+                s.joint_fractions.data(), static_cast<Eigen::Index>(s.joint_fractions.size())));
+          },
+          "Per joint, the share of the reachable locations where it is fault tolerant, (n,).")
+      .def_ro("mean_fraction", &ftk::RegionSummary::mean_fraction,
+              "Mean of size / optimum over the reachable locations.")
+      .def_prop_ro(
+          "worst",
+          [](const ftk::RegionSummary& s) {
+            return s.worst >= 0 ? std::optional(s.worst) : std::nullopt;
+          },
+          "The index of the reachable location of smallest fraction (lowest of a tie).")
+      .def_ro("fault_tolerant_measure", &ftk::RegionSummary::fault_tolerant_measure,
+              "A grid's fault-tolerant volume, area or length: fault_tolerant * cell measure\n"
+              "[m^cell_dimension]; None for other regions.")
+      .def_ro("cell_dimension", &ftk::RegionSummary::cell_dimension,
+              "A grid's axes of more than one point (0: not a grid).");
+
+  nb::class_<Map>(m, "Map",
+                  "What map() found: one entry per location of the region, in its order (a\n"
+                  "grid's location ix + NX*(iy + NY*iz)), as ftk_map's rows, and the region's\n"
+                  "figures. Figures of an unreachable location are NaN (nothing was measured).")
+      .def_prop_ro(
+          "task", [](const Map& x) { return std::string(ftk::to_string(x.result.task)); },
+          "The task space measured.")
+      .def_prop_ro(
+          "dof", [](const Map& x) { return x.result.dof; }, "The number of joints n.")
+      .def_prop_ro(
+          "redundancy", [](const Map& x) { return x.result.redundancy; }, "n - m.")
+      .def_prop_ro(
+          "optimal_size", [](const Map& x) { return x.result.optimal_size; },
+          "n*2*pi, or the sum of the limit widths with limits [rad].")
+      .def_prop_ro(
+          "limits", [](const Map& x) { return x.result.limits; },
+          "Whether the joint limits were applied.")
+      .def_ro("tolerance", &Map::tolerance,
+              "tau: fault tolerant where size >= (1 - tau) * optimal_size.")
+      .def_ro("region", &Map::region, "How the region was made, in words.")
+      .def_ro("grid", &Map::grid,
+              "A grid region's axes as (lo, hi, count) [m] (x, y[, z]); None for other regions.")
+      .def_prop_ro(
+          "grid_shape",
+          [](const Map& x) -> std::optional<std::vector<int>> {
+            if (!x.grid) return std::nullopt;
+            std::vector<int> shape;
+            for (const auto& a : *x.grid) shape.push_back(std::get<2>(a));
+            return shape;
+          },
+          "A grid's counts (NX, NY[, NZ]); None for other regions.")
+      .def_ro("positions", &Map::positions, "The locations' positions [m], (k, 3) float64.")
+      .def_ro("quaternions", &Map::quaternions,
+              "Their orientations as unit quaternions (qw, qx, qy, qz), qw >= 0, (k, 4).")
+      .def_prop_ro(
+          "reachable", [](const Map& x) { return bool_array(x.reachable); },
+          "Whether an IK start reached the location (within the limits when applied), (k,) bool.")
+      .def_ro("size", &Map::size, "The size there [rad]; NaN where unreachable. (k,) float64.")
+      .def_ro("fraction", &Map::fraction,
+              "size / optimal_size; NaN where unreachable. (k,) float64.")
+      .def_prop_ro(
+          "fault_tolerant", [](const Map& x) { return bool_array(x.fault_tolerant); },
+          "size >= (1 - tolerance) * optimal_size (False where unreachable), (k,) bool.")
+      .def_prop_ro(
+          "joint_fault_tolerant",
+          [](const Map& x) { return bool_matrix(x.joint_fault_tolerant, x.result.dof); },
+          "Per joint, range_i >= (1 - tolerance) * (2 pi or its limit width), (k, n) bool.")
+      .def_ro("ranges", &Map::ranges,
+              "Per joint, the part of its circle the manifolds cover [rad]; NaN rows where\n"
+              "unreachable. (k, n) float64.")
+      .def_ro("manifolds", &Map::manifolds,
+              "Self-motion manifolds found there (0 where unreachable), (k,) int32.")
+      .def_prop_ro(
+          "complete", [](const Map& x) { return bool_array(x.complete); },
+          "False where a budget cut the measure short (the size a lower bound), (k,) bool.")
+      .def_ro("min_cond", &Map::min_cond,
+              "The smallest condition number met on the manifolds; NaN where unreachable or no\n"
+              "point was regular. (k,) float64.")
+      .def_ro("q", &Map::q,
+              "The configuration each location was reached and measured at [rad]; NaN rows\n"
+              "where unreachable. (k, n) float64.")
+      .def_prop_ro(
+          "warm", [](const Map& x) { return bool_array(x.warm); },
+          "Measured from its predecessor's solutions (ftk/region/map.hpp), (k,) bool.")
+      .def_prop_ro(
+          "summary", [](const Map& x) { return x.result.summary; },
+          "The region's figures: a RegionSummary.")
+      .def("__len__", [](const Map& x) { return x.result.locations.size(); })
+      .def("__repr__", [](const Map& x) {
+        const ftk::RegionSummary& s = x.result.summary;
+        return "Map(locations=" + std::to_string(s.locations) +
+               ", reachable=" + std::to_string(s.reachable) +
+               ", fault_tolerant=" + std::to_string(s.fault_tolerant) + ")";
+      });
+
+  m.def("map", &run_map, "robot"_a, "q"_a = nb::none(), nb::kw_only(), "grid"_a = nb::none(),
+        "locations"_a = nb::none(), "around"_a = nb::none(), "radius"_a = 0.0, "angle_deg"_a = 0.0,
+        "sample"_a = nb::none(), "orientation_deg"_a = nb::none(), "task"_a = nb::none(),
+        "limits"_a = false, "tolerance"_a = 0.01, "ik_starts"_a = 32, "warm_starts"_a = 8,
+        "warm"_a = true, "seed"_a = 1, "threads"_a = 1, kMapDoc);
 
   m.def(
       "measure",

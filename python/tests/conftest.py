@@ -12,6 +12,7 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[2]
 BASELINES = REPO / "data" / "baselines"
 TEST_DATA = REPO / "tests" / "data"
+APPS_DATA = REPO / "tests" / "apps" / "data"
 
 
 def _tool(name):

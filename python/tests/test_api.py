@@ -287,6 +287,8 @@ def test_type_stubs_are_installed():
     assert (files / "py.typed").is_file()
     stub = (files / "_ftk.pyi").read_text()
     assert "def measure(" in stub and "class Report" in stub
+    assert "def map(" in stub and "class Map" in stub and "class RegionSummary" in stub
+    assert "class History" in stub and "def history(self) -> History" in stub
     assert "numpy.typing.ArrayLike" in stub  # array-like arguments are typed as such
 
 

@@ -59,3 +59,17 @@ print("finished", flush=True)
     elapsed, rc, out, err = run_and_interrupt(code, 0.5)
     assert "finished" not in out and "KeyboardInterrupt" in err and rc != 0
     assert elapsed < 1.5, f"took {elapsed:.2f} s to stop"
+
+
+def test_sigint_stops_a_long_map():
+    # A PA-10 grid of 20^3 locations takes many minutes.
+    code = f"""
+import ftk
+robot = ftk.Robot.from_dh({str(BASELINES / "pa10.csv")!r})
+print("started", flush=True)
+ftk.map(robot, grid="-1:1:20,-1:1:20,-1:1:20")
+print("finished", flush=True)
+"""
+    elapsed, rc, out, err = run_and_interrupt(code, 0.5)
+    assert "finished" not in out and "KeyboardInterrupt" in err and rc != 0
+    assert elapsed < 1.5, f"took {elapsed:.2f} s to stop"

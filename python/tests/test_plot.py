@@ -155,3 +155,117 @@ def test_image_matches_the_committed_png(name, tmp_path):
     figures.render(name, actual)
     result = compare_images(str(expected), str(actual), tol=figures.TOLERANCE)
     assert result is None, result
+
+
+# ---- convergence -------------------------------------------------------------------------------
+
+def test_convergence_line_is_the_history(baseline):
+    (d,) = ftk.design(baseline("4dof"), max_evaluations=60)
+    fig = ftk.plot.convergence(d)
+    assert isinstance(fig, Figure)
+    h = d.history
+    (line,) = by_gid(fig, "best")
+    assert line.get_drawstyle() == "steps-post"
+    np.testing.assert_array_equal(line.get_xdata(), h.evaluation)
+    np.testing.assert_array_equal(line.get_ydata(), h.best)
+    (marks,) = by_gid(fig, "improvements")
+    np.testing.assert_array_equal(marks.get_offsets(),
+                                  np.column_stack([h.evaluation, h.best])[h.improved])
+    assert len(marks.get_offsets()) == h.improved.sum() >= 1
+    (values,) = by_gid(fig, "values")
+    measured = np.isfinite(h.value)
+    np.testing.assert_array_equal(values.get_offsets(),
+                                  np.column_stack([h.evaluation, h.value])[measured])
+    (optimum,) = by_gid(fig, "optimum")
+    assert list(optimum.get_ydata()) == [d.optimal_size] * 2
+    assert fig.axes[0].get_xlabel() == "evaluation"
+
+
+def test_convergence_needs_a_history():
+    robot = ftk.Robot.from_dh(figures.TEST_DATA / "planar_2link.csv")
+    (d,) = ftk.design(robot, task="planar")
+    with pytest.raises(ValueError, match="no history"):
+        ftk.plot.convergence(d)
+
+
+# ---- region --------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def region_map():
+    return figures.region_map()
+
+
+def test_region_image_is_the_maps_fraction(region_map):
+    m = region_map
+    fig = ftk.plot.region(m)
+    (image,) = [a for a in fig.axes[0].images if a.get_gid() == "fraction"]
+    nx, ny, nz = m.grid_shape
+    assert nz == 1
+    grid = m.fraction.reshape(nz, ny, nx)[0]  # [iy, ix]: location ix + NX*iy
+    shown = image.get_array()
+    np.testing.assert_array_equal(shown.filled(np.nan), grid)
+    # Unreachable cells are masked and drawn in the "bad" colour, distinct from any fraction.
+    np.testing.assert_array_equal(np.ma.getmaskarray(shown), ~m.reachable.reshape(ny, nx))
+    assert (~m.reachable).any() and m.reachable.any()
+    assert image.cmap.get_bad().tolist() == list(matplotlib.colors.to_rgba(ftk.plot.UNREACHABLE))
+    assert image.origin == "lower"
+    (lo_x, hi_x, _), (lo_y, hi_y, _), _ = m.grid
+    sx, sy = (hi_x - lo_x) / (nx - 1), (hi_y - lo_y) / (ny - 1)
+    np.testing.assert_allclose(image.get_extent(),
+                               [lo_x - sx / 2, hi_x + sx / 2, lo_y - sy / 2, hi_y + sy / 2])
+
+
+def test_region_outlines_the_fault_tolerant_cells(region_map):
+    m = region_map
+    nx, ny, _ = m.grid_shape
+    (lo_x, hi_x, _), (lo_y, hi_y, _), _ = m.grid
+    xs, ys = np.linspace(lo_x, hi_x, nx), np.linspace(lo_y, hi_y, ny)
+    sx, sy = xs[1] - xs[0], ys[1] - ys[0]
+    tolerant = m.fault_tolerant.reshape(ny, nx)
+    assert tolerant.any() and not tolerant.all()
+    fig = ftk.plot.region(m)
+    (outline,) = by_gid(fig, "fault-tolerant")
+    vertices = np.vstack([p.vertices for p in outline.get_paths() if len(p.vertices)])
+    centres = np.array([(xs[i], ys[j]) for j in range(ny) for i in range(nx)])
+    flat = tolerant.ravel()
+    # Every vertex lies between a fault-tolerant cell's centre and a neighbour that is not (or
+    # the border): within one step of a fault-tolerant centre...
+    for v in vertices:
+        d = np.abs(centres[flat] - v)
+        assert np.any((d[:, 0] <= sx + 1e-9) & (d[:, 1] <= sy + 1e-9)), v
+    # ...and every fault-tolerant cell with a neighbour that is not (or on the border) has one
+    # within a step.
+    for j in range(ny):
+        for i in range(nx):
+            if not tolerant[j, i]:
+                continue
+            inner = 0 < i < nx - 1 and 0 < j < ny - 1
+            edge = not inner or not tolerant[j - 1:j + 2, i - 1:i + 2].all()
+            if edge:
+                d = np.abs(vertices - (xs[i], ys[j]))
+                assert np.any((d[:, 0] <= sx + 1e-9) & (d[:, 1] <= sy + 1e-9)), (i, j)
+    # The level is the fault-tolerance threshold: fraction >= 1 - tolerance.
+    assert list(outline.levels) == [1 - m.tolerance]
+
+
+def test_region_slices_a_3d_grid():
+    # A 3 x 2 x 2 grid of the planar arm's plane would be refused; the 4-joint arm's is not.
+    robot = ftk.Robot.from_dh(figures.BASELINES / "4dof.csv")
+    m = ftk.map(robot, grid="-1:1:3,-1:1:2,0:1:2", ik_starts=4, warm_starts=2)
+    cube = m.fraction.reshape(2, 2, 3)  # [iz, iy, ix]
+    for plane, index, expected in [("xy", 1, cube[1]), ("xz", 0, cube[:, 0, :]),
+                                   ("yz", 2, cube[:, :, 2])]:
+        fig = ftk.plot.region(m, plane=plane, index=index)
+        (image,) = fig.axes[0].images
+        np.testing.assert_array_equal(image.get_array().filled(np.nan), expected)
+        assert fig.axes[0].get_xlabel() == f"{plane[0]} [m]"
+        assert fig.axes[0].get_ylabel() == f"{plane[1]} [m]"
+    with pytest.raises(ValueError, match="plane"):
+        ftk.plot.region(m, plane="zx")
+    with pytest.raises(ValueError, match="index"):
+        ftk.plot.region(m, plane="xy", index=2)
+
+
+def test_region_needs_a_grid(baseline):
+    with pytest.raises(ValueError, match="not of a grid"):
+        ftk.plot.region(ftk.map(baseline("4dof"), sample=1))

@@ -224,7 +224,10 @@ def test_the_design_page_shows_ftk_design_s_designs(page_design):
     for row, a, d in zip(body_rows(t.tables["best-dh"]), best.robot.a, best.robot.d):
         assert value(row[2]) == a and value(row[3]) == d
     assert {f for f in t.figures if f.startswith("fig-best-")} == {
-        "fig-best-coverage", "fig-best-manifold", "fig-best-arm"}
+        "fig-best-coverage", "fig-best-manifold", "fig-best-arm", "fig-best-convergence"}
+    # The best design's convergence: ftk.plot.convergence's line and improvement markers.
+    conv = re.search(r"<figure id='fig-best-convergence'>.*?</figure>", text, re.S).group(0)
+    assert "best-convergence-best" in conv and "best-convergence-improvements" in conv
     # The design's DH CSV on the page reads back to the same robot.
     csv_text = re.search(r"<pre id='best-dh-csv'>(.*?)</pre>", text, re.S).group(1)
     import html as h

@@ -9,6 +9,9 @@ whose manifolds cover every circle, with numpy arrays in and out::
     report = ftk.measure(pa10)          # at the table's configuration
     report.size, report.ranges          # 35.90 rad, per-joint ranges [rad]
 
+:func:`map` measures a whole region of locations (a grid, a file, a ball, random samples)
+and :func:`design` records each run's history (``Design.history``).
+
 Angles in arrays are radians and lengths metres; arguments named ``..._deg`` take degrees.
 Long calls release the GIL, and Ctrl-C interrupts them (KeyboardInterrupt). Bad files raise
 :class:`ParseError` (with ``file``, ``line``, ``column``, ``reason``), impossible arguments
@@ -19,8 +22,11 @@ from ._ftk import (
     HAVE_NLOPT,
     HAVE_URDF,
     Design,
+    History,
     InvalidArgument,
+    Map,
     ParseError,
+    RegionSummary,
     Report,
     Robot,
     Singularity,
@@ -28,6 +34,7 @@ from ._ftk import (
     __version__,
     design,
     find_singularity,
+    map,
     measure,
     trace,
 )
@@ -36,8 +43,11 @@ __all__ = [
     "HAVE_NLOPT",
     "HAVE_URDF",
     "Design",
+    "History",
     "InvalidArgument",
+    "Map",
     "ParseError",
+    "RegionSummary",
     "Report",
     "Robot",
     "Singularity",
@@ -45,6 +55,7 @@ __all__ = [
     "__version__",
     "design",
     "find_singularity",
+    # not "map": `from ftk import *` would hide the builtin; call it as ftk.map
     "measure",
     "trace",
 ]

@@ -10,6 +10,8 @@ return its figure.
 - :func:`manifold` — a trace projected onto two joints on the torus [-180°, 180°]², coloured
   by the condition number, singular points marked.
 - :func:`arm` — the arm as a 3-D stick figure with its joint axes at a configuration.
+- :func:`convergence` — a design run's best objective against evaluations (``design.history``).
+- :func:`region` — a map's fraction over a slice of its grid, the fault-tolerant set outlined.
 
 Joints are numbered from 0 in the arguments (as in ``report.ranges[i]``) and from 1 in the
 labels (as in the CSV columns ``theta_1_deg``).
@@ -26,19 +28,22 @@ try:
     import matplotlib
     from matplotlib.colors import LogNorm
     from matplotlib.figure import Figure
-    from matplotlib.patches import Wedge
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch, Wedge
     from matplotlib.ticker import FuncFormatter
 except ImportError as e:  # pragma: no cover - the message is the point
     raise ImportError("ftk.plot needs matplotlib: pip install matplotlib") from e
 
-from . import Report, Robot, Trace
+from . import Design, Map, Report, Robot, Trace
 
-__all__ = ["coverage", "manifold", "arm"]
+__all__ = ["coverage", "manifold", "arm", "convergence", "region"]
 
 # Colours: covered arcs, the uncovered rest of a ring, the configuration measured.
 COVERED = "#2b7bba"
 UNCOVERED = "#e3e3e3"
 MARK = "#d62728"
+# A map's cells that no IK start reached (region()).
+UNREACHABLE = "#bdbdbd"
 
 
 def _degrees(lo: float, hi: float) -> Tuple[float, float]:
@@ -210,4 +215,153 @@ def arm(robot: Robot, q=None, *, ax=None, axis_length: Optional[float] = None,
     ax.view_init(elev=elev, azim=azim)
     qd = np.degrees(robot.configuration if q is None else np.asarray(q, dtype=float))
     ax.set_title("q = (" + ", ".join(f"{x:.1f}" for x in qd) + ")°", fontsize=9)
+    return fig
+
+
+def convergence(design: Design, *, ax=None, title: Optional[str] = None,
+                ylabel: str = "objective: size [rad]", values: bool = True) -> Figure:
+    """A design run's convergence: the best objective so far against the evaluations.
+
+    The line (a step after each evaluation) is ``design.history.best`` against
+    ``design.history.evaluation``; a marker sits at each improvement (``history.improved``),
+    the dashed line is the optimum, and with ``values`` every evaluation's own value
+    (``history.value``) is a small grey dot, which shows how noisy the objective is (eq. 7 at
+    redundancy >= 2). Evaluations that reached no singularity have no value and no dot.
+
+    design: a :class:`ftk.Design` of ``ftk.design()``. ylabel: the objective's name (the
+    designer maximizes the size unless told otherwise). ax: draw into this Axes.
+    """
+    h = design.history
+    if len(h) == 0:
+        raise ValueError("convergence: the design has no history (not-redundant, or no evaluation)")
+    if ax is None:
+        fig = Figure(figsize=(5.6, 3.8), layout="constrained")
+        ax = fig.add_subplot()
+    fig = ax.figure
+    x = np.asarray(h.evaluation, dtype=float)
+    if values:
+        measured = np.isfinite(h.value)
+        ax.scatter(x[measured], h.value[measured], s=4, color="0.6", linewidths=0,
+                   label="evaluated", gid="values", zorder=1)
+    ax.plot(x, h.best, drawstyle="steps-post", color=COVERED, lw=1.8, label="best so far",
+            gid="best", zorder=2)
+    up = np.asarray(h.improved, dtype=bool)
+    ax.scatter(x[up], h.best[up], s=18, color=COVERED, edgecolors="white", linewidths=0.5,
+               label="improvement", gid="improvements", zorder=3)
+    ax.axhline(design.optimal_size, color=MARK, lw=1, ls="--", label="optimum", gid="optimum")
+    ax.set_xlim(0, max(x[-1], 1) * 1.02)
+    ax.set_xlabel("evaluation")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, color="0.9", lw=0.6)
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.85)
+    if title is None:
+        best = h.best[-1]
+        title = (f"design {design.design} ({design.status}): best "
+                 + (f"{best:.3f}" if np.isfinite(best) else "none")
+                 + f" of {design.optimal_size:.3f} after {len(h)} evaluations")
+    ax.set_title(title, fontsize=10)
+    return fig
+
+
+_AXES = "xyz"
+
+
+def _slice_plane(shape: Sequence[int], plane: Optional[str]) -> Tuple[int, int]:
+    """The grid axes (horizontal, vertical) of the slice: `plane` ('xy', 'xz', 'yz'), or by
+    default the first two axes with more than one point (xy when fewer than two have)."""
+    if plane is None:
+        wide = [k for k, c in enumerate(shape) if c > 1]
+        return (wide[0], wide[1]) if len(wide) >= 2 else (0, 1)
+    if plane not in ("xy", "xz", "yz") or _AXES.index(plane[1]) >= len(shape):
+        choices = "'xy'" if len(shape) == 2 else "'xy', 'xz' or 'yz'"
+        raise ValueError(f"region: plane must be {choices}, got {plane!r}")
+    return _AXES.index(plane[0]), _AXES.index(plane[1])
+
+
+def region(map: Map, *, plane: Optional[str] = None, index: Optional[int] = None, ax=None,
+           cmap: str = "viridis", title: Optional[str] = None) -> Figure:
+    """A map's fraction (size / optimum) over one slice of its grid, as a heat map.
+
+    Each cell is one grid location, coloured by ``map.fraction`` (0 to 1); cells that no IK
+    start reached are grey (no figure). The fault-tolerant set (``map.fault_tolerant``:
+    fraction >= 1 - ``map.tolerance``) is outlined in red: the contour of the fraction at that
+    threshold, the slice bordered by cells of fraction 0 so that the outline closes at its
+    edges.
+
+    map: a :class:`ftk.Map` of ``ftk.map(grid=...)``. plane: 'xy', 'xz' or 'yz' for a 3-D grid
+    (default: the first two axes with more than one point); index: the slice's point on the
+    third axis, from 0 (default: the middle one). ax: draw into this Axes.
+    """
+    if map.grid is None:
+        raise ValueError("region: the map is not of a grid (map(grid=...))")
+    shape = list(map.grid_shape)
+    h, v = _slice_plane(shape, plane)
+    rest = [k for k in range(len(shape)) if k not in (h, v)]
+    # Location ix + NX*(iy + NY*iz): as an array [iz, iy, ix] (C order, reversed axes).
+    cube = lambda a: np.asarray(a).reshape(shape[::-1])  # noqa: E731
+    if rest:
+        (w,) = rest
+        k = shape[w] // 2 if index is None else int(index)
+        if not 0 <= k < shape[w]:
+            raise ValueError(f"region: index must lie in 0..{shape[w] - 1}")
+    else:
+        w, k = None, None
+        if index not in (None, 0):
+            raise ValueError("region: a 2-D grid has no index")
+
+    def cut(a):  # the slice as [vertical, horizontal]
+        c = cube(a)
+        if w is not None:
+            c = np.take(c, k, axis=len(shape) - 1 - w)
+        # c's axes are the remaining grid axes in reverse order: v before h when v > h.
+        return c if v > h else c.T
+
+    frac = cut(map.fraction)
+    reach = cut(map.reachable)
+    tolerant = cut(map.fault_tolerant)
+    axes = map.grid
+    lo_h, hi_h, n_h = axes[h]
+    lo_v, hi_v, n_v = axes[v]
+    step = [(hi - lo) / (n - 1) if n > 1 else 0.0 for lo, hi, n in axes]
+    fallback = max([s for s in step if s > 0], default=0.1)
+    half_h = 0.5 * (step[h] or fallback)
+    half_v = 0.5 * (step[v] or fallback)
+    if ax is None:
+        fig = Figure(figsize=(5.6, 4.6), layout="constrained")
+        ax = fig.add_subplot()
+    fig = ax.figure
+    colours = matplotlib.colormaps[cmap].with_extremes(bad=UNREACHABLE)
+    image = ax.imshow(np.ma.masked_invalid(frac), origin="lower", cmap=colours, vmin=0, vmax=1,
+                      extent=(lo_h - half_h, hi_h + half_h, lo_v - half_v, hi_v + half_v),
+                      interpolation="nearest", aspect="equal", gid="fraction")
+    fig.colorbar(image, ax=ax, label="size / optimum", shrink=0.85)
+    threshold = 1 - map.tolerance
+    if tolerant.any():
+        cx = np.linspace(lo_h, hi_h, n_h) if n_h > 1 else np.array([lo_h])
+        cy = np.linspace(lo_v, hi_v, n_v) if n_v > 1 else np.array([lo_v])
+        # A border of cells of fraction 0 one step outside closes the outline at the edges.
+        px = np.concatenate([[cx[0] - 2 * half_h], cx, [cx[-1] + 2 * half_h]])
+        py = np.concatenate([[cy[0] - 2 * half_v], cy, [cy[-1] + 2 * half_v]])
+        padded = np.zeros((len(py), len(px)))
+        padded[1:-1, 1:-1] = np.where(np.isfinite(frac), frac, 0.0)
+        outline = ax.contour(px, py, padded, levels=[threshold], colors=[MARK], linewidths=1.6)
+        outline.set_gid("fault-tolerant")
+    ax.set_xlim(lo_h - half_h, hi_h + half_h)
+    ax.set_ylim(lo_v - half_v, hi_v + half_v)
+    ax.set_xlabel(f"{_AXES[h]} [m]")
+    ax.set_ylabel(f"{_AXES[v]} [m]")
+    label = f"fault tolerant (≥ {100 * threshold:g} %)"
+    handles = [Line2D([], [], color=MARK, lw=1.6, label=label)]
+    if not reach.all():
+        handles.append(Patch(facecolor=UNREACHABLE, label="unreachable"))
+    ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.85)
+    if title is None:
+        where = ""
+        if w is not None:
+            lo_w, hi_w, n_w = axes[w]
+            at = lo_w + step[w] * k if n_w > 1 else lo_w
+            where = f" at {_AXES[w]} = {at:.3g} m"
+        title = (f"{_AXES[h]}{_AXES[v]} slice{where}: {int(tolerant.sum())} of "
+                 f"{int(reach.sum())} reachable cells fault tolerant")
+    ax.set_title(title, fontsize=10)
     return fig

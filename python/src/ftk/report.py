@@ -245,8 +245,9 @@ def _manifold_joints(r, joints: Optional[Tuple[int, int]]) -> Optional[Tuple[int
     return tuple(sorted(order[:2]))
 
 
-def _measured_section(robot, trace, name: str, title: str, joints) -> str:
-    """Summary, joints table, DH table and the three figures of one measured robot."""
+def _measured_section(robot, trace, name: str, title: str, joints, design=None) -> str:
+    """Summary, joints table, DH table and the three figures of one measured robot (and, for
+    a design, the convergence of its run)."""
     from . import plot
 
     r = trace.report
@@ -266,6 +267,10 @@ def _measured_section(robot, trace, name: str, title: str, joints) -> str:
                           f"({len(trace)} samples), coloured by the condition number"))
     parts.append(_svg(plot.arm(robot, r.q), f"{name}-arm",
                       "The arm at the configuration measured, joint axes in red"))
+    if design is not None and len(design.history):
+        parts.append(_svg(plot.convergence(design), f"{name}-convergence",
+                          "The design run: the best objective so far against the evaluations "
+                          "(markers at improvements, grey dots each evaluation's value)"))
     parts.append("</div>\n")
     parts.append(_dh_csv_block(robot, f"{name}-dh-csv"))
     parts.append("</section>\n")
@@ -786,7 +791,8 @@ def build(args, command: str) -> Tuple[str, int]:
             except ValueError as e:
                 raise _interpret(e, "the design")
             body += _measured_section(d.robot, dtrace, "best",
-                                      f"The best design: design {d.design} ({d.status})", joints)
+                                      f"The best design: design {d.design} ({d.status})", joints,
+                                      design=d)
     title = args.title or f"ftk report: {name}" + (" and its designs" if args.design else "")
     return _page(title, command, body), code
 
