@@ -452,7 +452,7 @@ def test_the_page_renders_in_chromium(page_design, tmp_path):
     assert (np.abs(image[..., :3] - blue).max(axis=2) < 0.03).mean() > 0.002
     assert console == [], console
     expected = parse(text).figures
-    assert len(expected) == 6
+    assert len(expected) == 7  # the arm's three, the best design's three and its convergence
     rendered = parse(dom).figures
     assert rendered == expected  # every figure, each with its <svg>, in the browser's DOM
     assert dom.count("<path") >= text.count("<path")
