@@ -299,6 +299,48 @@ TEST(CoordinateAscent, NeverReportsLessThanItStartedWith) {
   EXPECT_GE(later.size, first.size);
 }
 
+// DesignResult::history (docs/theory.md §3.7, "History"): one entry per evaluation, numbered
+// 1..evaluations; the best is empty only before the first measured evaluation, never falls, is
+// always a value measured so far and, without snap, ends at the run's objective. Recording it
+// changes nothing: the run without it gives the same design in the same evaluations.
+TEST(CoordinateAscent, HistoryRecordsEveryEvaluationAndChangesNothing) {
+  const ftk::DhTable t = baseline("4dof.csv");
+  ftk::design::DesignOptions o = quick_options();
+  o.max_evaluations = 40;
+  const ftk::design::DesignResult on =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  o.record_history = false;
+  const ftk::design::DesignResult off =
+      ftk::design::CoordinateAscent<ftk::Task::position, 4>(t, DesignSpace(4), o).run();
+  EXPECT_TRUE(off.history.empty());
+  EXPECT_EQ(off.evaluations, on.evaluations);
+  EXPECT_EQ(off.size, on.size);
+  EXPECT_EQ(ftk::io::format_dh_csv(off.table), ftk::io::format_dh_csv(on.table));
+
+  ASSERT_EQ(static_cast<long>(on.history.size()), on.evaluations);
+  // The first evaluation is the baseline from its table configuration, which reaches a
+  // singularity: the run's first best.
+  ASSERT_TRUE(on.history[0].value.has_value());
+  ASSERT_TRUE(on.history[0].best.has_value());
+  EXPECT_EQ(*on.history[0].best, *on.history[0].value);
+  for (std::size_t k = 0; k < on.history.size(); ++k) {
+    const ftk::design::HistoryEntry& h = on.history[k];
+    EXPECT_EQ(h.evaluation, static_cast<long>(k + 1));
+    ASSERT_TRUE(h.best.has_value()) << k;
+    if (k > 0) {
+      EXPECT_GE(*h.best, *on.history[k - 1].best) << k;
+    }
+    bool seen = false;
+    for (std::size_t j = 0; j <= k; ++j) seen = seen || on.history[j].value == *h.best;
+    EXPECT_TRUE(seen) << "best " << *h.best << " at " << k << " was never measured";
+    // Gains below min_gain count as none: a value may pass the best by that much only.
+    if (h.value) {
+      EXPECT_LE(*h.value, *h.best + o.min_gain) << k;
+    }
+  }
+  EXPECT_EQ(*on.history.back().best, on.objective);
+}
+
 // Each run has its own budget: a designer run twice spends it twice and gives the same design.
 TEST(CoordinateAscent, RepeatedRunsGiveTheSameResult) {
   const ftk::DhTable t = baseline("4dof.csv");
