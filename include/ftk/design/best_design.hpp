@@ -66,7 +66,20 @@ class BestDesign {
     if (options_->progress != nullptr)
       options_->progress->offer_best(result_.kind == Objective::point ? result_.size
                                                                       : result_.objective);
+    if (!result_.history.empty() && result_.history.back().value == c.score)
+      result_.history.back().best = result_.objective;
     return true;
+  }
+
+  /// Appends evaluation `index` (1-based) to the history (DesignOptions::record_history), with
+  /// the best value so far; offer() updates that when it takes the evaluation.
+  void record(long index, const Evaluation<N>& e) {
+    if (!options_->record_history) return;
+    HistoryEntry h;
+    h.evaluation = index;
+    if (e.ok) h.value = e.score;
+    if (has_) h.best = result_.objective;
+    result_.history.push_back(h);
   }
 
   /// Records a design that could not be measured at all (the result is then `failed`).

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/kinematics/dh_table.hpp"
@@ -106,6 +107,20 @@ struct DesignOptions {
   Progress* progress = nullptr;
   /// The objective and its region (default: the size at the singular location, no region).
   RegionObjective region;
+  /// Keep DesignResult::history, one entry per evaluation. Off, a campaign of many long
+  /// restarts holds no per-evaluation record; on or off, the designs are the same.
+  bool record_history = true;
+};
+
+/// One evaluation of the objective in a design run (docs/theory.md §3.7, "History"), in the
+/// order the backend made them. `value` is what the backend maximizes (the size, eq. 7's
+/// estimate for r ≥ 2 by default), named generically so that any objective fits.
+struct HistoryEntry {
+  long evaluation = 0;          ///< 1 .. DesignResult::evaluations
+  std::optional<double> value;  ///< the objective measured; none: no singularity was reached
+                                ///< (or a stop cut the measure short)
+  std::optional<double> best;   ///< the best value of the run once this evaluation was
+                                ///< offered; none until a first design was measured
 };
 
 struct DesignResult {
@@ -127,6 +142,10 @@ struct DesignResult {
   /// stop cut them short.
   std::optional<RegionSummary> region;
   Objective kind = Objective::point;  ///< what `objective` is the figure of
+  /// Every evaluation of the run (DesignOptions::record_history; empty when off): entry k is
+  /// evaluation k + 1. The final best is `objective` unless DesignOptions::snap moved the design
+  /// (its re-measure is not an evaluation of the search).
+  std::vector<HistoryEntry> history;
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
 
