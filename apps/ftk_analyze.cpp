@@ -12,6 +12,7 @@
 #include <atomic>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"size_locked_rad", "rad", "the locked-joint measure (--verify-locked, redundancy >= 2)"},
     {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
     {"theta_i_deg", "deg", "the configuration measured"},
+    {"rel_manipulability", "-",
+     "best worst-case relative manipulability max over visited theta of min_i rho_i (theory 6.2)"},
+    {"rel_manipulability_bound", "-", "its bound sqrt(r/n), r = n - m"},
+    {"post_failure_sigma_min", "-", "min_i sigma_m of J without column i, there"},
+    {"rel_manipulability_theta_i_deg", "deg", "the configuration where rel_manipulability is met"},
 };
 
 /// The columns of --trace.
@@ -57,6 +63,7 @@ const std::vector<ftk::app::ColumnDoc> kTraceColumns = {
     {"cond", "-", "its condition number (empty where the Jacobian is singular)"},
     {"source", "-", "traced (tracer), locked (locked-joint sweep) or eq7 (eq. 7 walk)"},
     {"joint", "-", "locked: the joint held; eq7: the joint walked (empty at a start)"},
+    {"rel_manipulability", "-", "min_i rho_i there (empty where the Jacobian is singular)"},
 };
 
 /// The --help footer: the columns of the result and of --trace.
@@ -68,27 +75,33 @@ std::string columns_footer() {
 }
 
 /// The configurations the measure visited as CSV: manifold,branch,s_rad,theta_1_deg..theta_n_deg,
-/// cond,source,joint. `traced` rows are the tracer's samples (r = 1); `locked` rows the
-/// locked-joint sweep's solutions at its grid angles (joint: the one held), `eq7` rows eq. 7's
-/// starts and accepted steps (joint: the one walked, empty for a start), with manifold, branch
-/// and s empty. cond is empty where the Jacobian is singular and the condition number infinite.
+/// cond,source,joint,rel_manipulability. `traced` rows are the tracer's samples (r = 1); `locked`
+/// rows the locked-joint sweep's solutions at its grid angles (joint: the one held), `eq7` rows eq.
+/// 7's starts and accepted steps (joint: the one walked, empty for a start), with manifold, branch
+/// and s empty. cond is empty where the Jacobian is singular and the condition number infinite;
+/// rel_manipulability (min_i ρ_i, ftk/measure/local.hpp) where J is singular (σ_m ≤ 1e-9·σ_1),
+/// and on the tracer's singular points and walks through singular sets.
 std::string format_trace(const ftk::SizeResult& r, int n) {
   std::string s = "manifold,branch,s_rad";
   for (int i = 0; i < n; ++i) s += ",theta_" + std::to_string(i + 1) + "_deg";
-  s += ",cond,source,joint\n";
+  s += ",cond,source,joint,rel_manipulability\n";
   const auto angles = [n](const Eigen::VectorXd& theta) {
     std::string a;
     for (int i = 0; i < n; ++i) a += "," + ftk::io::format_angle_deg(ftk::wrap_angle(theta[i]));
     return a;
   };
+  const auto rho = [](const std::optional<double>& x) {
+    return x ? ftk::app::number_cell(*x) : std::string();
+  };
   for (const ftk::TraceSample& t : r.traced.samples)
     s += std::to_string(t.manifold + 1) + "," + std::to_string(t.branch + 1) + "," +
          ftk::app::number_cell(t.s) + angles(t.theta) + "," + ftk::app::number_cell(t.cond) +
-         ",traced,\n";
+         ",traced,," + rho(t.rel_manipulability) + "\n";
   const auto visits = [&](const ftk::Visits& v, const char* source) {
     for (const ftk::Visit& x : v.samples)
       s += ",," + angles(x.theta) + "," + ftk::app::number_cell(x.cond) + "," + source + "," +
-           (x.joint >= 0 ? std::to_string(x.joint + 1) : std::string()) + "\n";
+           (x.joint >= 0 ? std::to_string(x.joint + 1) : std::string()) + "," +
+           rho(x.rel_manipulability) + "\n";
   };
   visits(r.visited_locked, "locked");
   visits(r.visited_eq7, "eq7");
@@ -212,6 +225,20 @@ void add_kinematics(CsvRow& row, const ftk::AnalyzeResult& r) {
   for (int j = 0; j < r.sigma.size(); ++j) add(row, "sigma_" + std::to_string(j + 1), r.sigma[j]);
 }
 
+/// The local columns (docs/theory.md §6.2): the best worst-case relative manipulability over the
+/// configurations the measure visited, its bound √(r/n), the worst-case post-failure σ_min there
+/// and where [deg]; empty where not computed (no regular configuration visited, or interrupted).
+void add_local(CsvRow& row, const ftk::LocalFaultToleranceResult& l, int n, bool interrupted) {
+  const bool have = l.rel_manipulability && !interrupted;
+  add(row, "rel_manipulability", have ? l.rel_manipulability : std::nullopt);
+  add(row, "rel_manipulability_bound", l.bound);
+  add(row, "post_failure_sigma_min", have ? l.post_failure_sigma_min : std::nullopt);
+  for (int i = 0; i < n; ++i)
+    add(row, "rel_manipulability_theta_" + std::to_string(i + 1) + "_deg",
+        have && l.theta.size() == n ? ftk::io::format_angle_deg(ftk::wrap_angle(l.theta[i]))
+                                    : std::string());
+}
+
 /// The measure columns: size, optimum, limits, fraction, the manifolds' counts and conditioning,
 /// the ranges, the cross-checks and the configuration measured [deg]. A measure a signal cut
 /// short has no figures: its cells are empty (a joint it had not reached yet would read 0).
@@ -232,6 +259,7 @@ void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   if (s.size_eq7) add(row, "size_eq7_rad", figure(*s.size_eq7));
   for (int i = 0; i < r.dof; ++i)
     add(row, "theta_" + std::to_string(i + 1) + "_deg", ftk::io::format_angle_deg(r.q[i]));
+  add_local(row, s.local, r.dof, s.interrupted);
 }
 
 /// What a reader of the row should know about how it was measured.

@@ -41,6 +41,10 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"min_cond", "-", "smallest condition number met on them (empty: no regular point)"},
     {"theta_i_deg", "deg", "the configuration the location was reached at, where it was measured"},
     {"limits", "-", "on with --limits, else off"},
+    {"rel_manipulability", "-",
+     "local: best worst-case relative manipulability max_theta min_i rho_i on the manifolds"},
+    {"rel_manipulability_bound", "-", "its bound sqrt(r/n), r = n - m"},
+    {"post_failure_sigma_min", "-", "min_i sigma_m of J without column i, where it is met"},
 };
 
 /// The columns of --summary FILE.
@@ -55,6 +59,10 @@ const std::vector<ftk::app::ColumnDoc> kSummaryColumns = {
     {"tolerance", "-", "--tolerance"},
     {"fault_tolerant_volume_m3", "m^3",
      "--grid: fault_tolerant * cell volume (_area_m2, _length_m for 2, 1 axes of count > 1)"},
+    {"rel_manipulability_mean, _min", "-",
+     "mean and minimum of the locations' rel_manipulability (where computed)"},
+    {"rel_manipulability_min_index", "-", "the location of the minimum"},
+    {"rel_manipulability_bound", "-", "sqrt(r/n)"},
 };
 
 std::string columns_footer() {
@@ -245,6 +253,10 @@ CsvRow location_row(std::size_t index, const ftk::LocationResult& r, const ftk::
     add(row, "theta_" + std::to_string(i + 1) + "_deg",
         r.reachable ? ftk::io::format_angle_deg(r.q[i]) : "");
   add(row, "limits", map.limits ? "on" : "off");
+  const ftk::LocalFaultToleranceResult& local = r.size.local;
+  add(row, "rel_manipulability", r.reachable ? local.rel_manipulability : std::nullopt);
+  add(row, "rel_manipulability_bound", map.summary.rel_manipulability_bound);
+  add(row, "post_failure_sigma_min", r.reachable ? local.post_failure_sigma_min : std::nullopt);
   return row;
 }
 
@@ -270,6 +282,12 @@ CsvRow summary_row(const ftk::MapResult& map, double tolerance) {
                                              "fault_tolerant_area_m2", "fault_tolerant_volume_m3"};
   if (s.fault_tolerant_measure && s.cell_dimension > 0)
     add(row, kMeasure[s.cell_dimension], s.fault_tolerant_measure);
+  add(row, "rel_manipulability_mean", s.rel_manipulability_mean);
+  add(row, "rel_manipulability_min", s.rel_manipulability_min);
+  add(row, "rel_manipulability_min_index",
+      s.rel_manipulability_min_index >= 0 ? std::to_string(s.rel_manipulability_min_index)
+                                          : std::string());
+  add(row, "rel_manipulability_bound", s.rel_manipulability_bound);
   return row;
 }
 

@@ -192,6 +192,34 @@ inline std::string size_summary(const SizeResult& size, const DhTable& table) {
   return s;
 }
 
+/// The local fault tolerance (docs/theory.md §6.2): the best worst-case relative manipulability
+/// against its bound, the joint of smallest ρ_i there, and the post-failure σ_min there.
+inline std::string local_summary(const LocalFaultToleranceResult& l, bool interrupted) {
+  if (interrupted) return "";
+  if (!l.rel_manipulability)
+    return "  local: no regular configuration visited (relative manipulability not computed)\n";
+  const double bound = l.bound.value_or(0);
+  std::string s = detail::format(
+      "  local: best worst-case relative manipulability %.4g of the bound sqrt(r/n) = %.4g",
+      *l.rel_manipulability, bound);
+  if (bound > 0) s += detail::format(" (%.1f %%)", 100 * *l.rel_manipulability / bound);
+  if (l.rho.size() > 0) {
+    Eigen::Index worst = 0;
+    l.rho.minCoeff(&worst);
+    s += detail::format(", joint %d the worst there", static_cast<int>(worst) + 1);
+  }
+  s += "\n";
+  if (l.theta.size() > 0) {
+    Eigen::VectorXd wrapped = l.theta;
+    for (int i = 0; i < wrapped.size(); ++i) wrapped[i] = wrap_angle(wrapped[i]);
+    s += configuration_summary(wrapped, "  reached at", "");
+  }
+  if (l.post_failure_sigma_min)
+    s += detail::format("    worst-case post-failure sigma_min there: %.4g\n",
+                        *l.post_failure_sigma_min);
+  return s;
+}
+
 /// ftk_analyze's summary of one measured robot. `limits`: --limits was given.
 inline std::string analyze_summary(const char* tool, const Robot& robot, const AnalyzeResult& r,
                                    ConfigurationSource source, int find_max_starts, bool limits) {
@@ -200,6 +228,7 @@ inline std::string analyze_summary(const char* tool, const Robot& robot, const A
   s += singularity_summary(r.sigma, r.task);
   s += limits_summary(robot.table, r.q, limits);
   if (r.size) s += size_summary(*r.size, robot.table);
+  if (r.size) s += local_summary(r.size->local, r.size->interrupted);
   return s;
 }
 
@@ -280,6 +309,15 @@ inline std::string map_summary(const char* tool, const Robot& robot, const MapRe
     s += detail::format("    joint %-*d  %s  %5.1f %% of the reachable locations\n", width, i + 1,
                         detail::bar(r.joint_fractions[i]).c_str(), 100 * r.joint_fractions[i]);
   s += detail::format("  mean fraction (size / optimum): %.4f\n", r.mean_fraction.value_or(0));
+  if (r.rel_manipulability_mean) {
+    s += detail::format(
+        "  local: best worst-case relative manipulability per location: mean %.4g, min %.4g at "
+        "location %d (bound sqrt(r/n) = %.4g)\n",
+        *r.rel_manipulability_mean, r.rel_manipulability_min.value_or(0),
+        r.rel_manipulability_min_index, r.rel_manipulability_bound.value_or(0));
+  } else if (r.reachable > 0) {
+    s += "  local: no regular configuration visited at any location\n";
+  }
   const LocationResult& worst = map.locations[r.worst];
   const Eigen::Vector3d p = worst.location.translation();
   s += detail::format(

@@ -258,7 +258,7 @@ ftk_cli_test(analyze.seed_matters ARGS --dh "${_baselines}/4dof.csv" --find-max 
 # --trace: every sample, in the documented columns, with finite numbers.
 ftk_cli_test(analyze.trace_4dof ARGS --dh "${_baselines}/4dof.csv" --trace trace.csv
   VALUES "size_rad~14.62:14.72" FILE trace.csv
-  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,cond,source,joint\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+,traced,\n")
+  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,cond,source,joint,rel_manipulability\n1,1,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[-0-9.e]+,[0-9.e+]+,traced,,[0-9.e-]+\n")
 # Redundancy 2 (docs/theory.md §3.6, eq. 3.5): frac_cond_below is the share of the regular
 # configurations the locked-joint sweep and eq. 7 visited whose condition number is below
 # --cond-threshold, a number in [0, 1] (it was a 0 that meant "not computed"). κ = σ_1/σ_m ≥ 1,
@@ -273,10 +273,34 @@ ftk_cli_test(analyze.frac_cond_below_bounds ARGS --dh "${_baselines}/8dof.csv" -
 # threshold above every condition number counts them all.
 ftk_cli_test(analyze.trace_8dof ARGS --dh "${_baselines}/8dof.csv" --trace trace.csv
   --cond-threshold 1e300 VALUES "frac_cond_below=1" FILE trace.csv
-  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,theta_5_deg,theta_6_deg,theta_7_deg,theta_8_deg,cond,source,joint\n,,(,[-0-9.e]+)+,[0-9.e+]*,locked,[0-9]+\n.*\n,,(,[-0-9.e]+)+,[0-9.e+]*,eq7,\n.*,eq7,[0-9]+\n$")
+  FILE_MATCHES "^manifold,branch,s_rad,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,theta_5_deg,theta_6_deg,theta_7_deg,theta_8_deg,cond,source,joint,rel_manipulability\n,,(,[-0-9.e]+)+,[0-9.e+]*,locked,[0-9]+,[0-9.e-]*\n.*\n,,(,[-0-9.e]+)+,[0-9.e+]*,eq7,,[0-9.e-]*\n.*,eq7,[0-9]+,[0-9.e-]*\n$")
+# Local fault tolerance (docs/theory.md §6.2): tests/apps/local_reference.py recomputes min_i ρ_i
+# at every --trace row by the determinant formula (closed-form planar Jacobian, Cauchy–Binet
+# determinants), the row's figures at their configuration, and for three joints (r = 1) the
+# maximum over the whole self-motion manifolds from their closed-form parametrization (the
+# traced samples' maximum may lie below it by the sampling, at most 0.02 here). Four joints: r = 2,
+# the rows of the locked-joint sweep and eq. 7.
+if(FTK_PYTHON3)
+  set(_local_reference "${CMAKE_CURRENT_LIST_DIR}/local_reference.py")
+  ftk_cli_test(analyze.local_planar3 EXE "${FTK_PYTHON3}"
+    ARGS "${_local_reference}" $<TARGET_FILE:ftk_analyze>
+      --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/planar_3link.csv"
+    STDOUT "^local: [0-9]+ trace rows agree; [^\n]*; the manifolds' maximum [0-9.]+\n$")
+  ftk_cli_test(analyze.local_planar4 EXE "${FTK_PYTHON3}"
+    ARGS "${_local_reference}" $<TARGET_FILE:ftk_analyze>
+      --dh "${CMAKE_CURRENT_SOURCE_DIR}/apps/data/planar_4link.csv" --locked-step 5
+    STDOUT "^local: [0-9]+ trace rows agree; rel_manipulability [0-9.]+, post_failure_sigma_min [0-9.]+\n$")
+endif()
+# The columns on the 4-joint baseline (r = 1): the bound √(1/4) = 0.5 exactly, the best worst
+# case at most that, a configuration in degrees; the summary says it.
+ftk_cli_test(analyze.local_4dof ARGS --dh "${_baselines}/4dof.csv"
+  VALUES "rel_manipulability~0.01:0.5" rel_manipulability_bound=0.5 "post_failure_sigma_min>0"
+    "rel_manipulability_theta_1_deg~-180:180" "rel_manipulability_theta_4_deg~-180:180"
+  STDERR "\n  local: best worst-case relative manipulability [0-9.]+ of the bound sqrt\\(r/n\\) = 0\\.5 \\([0-9.]+ %\\), joint [1-4] the worst there\n    reached at \\[deg\\]: [^\n]*\n    worst-case post-failure sigma_min there: [0-9.]+\n")
 # Not redundant (6 rows, 4 joints): kinematic columns, a size of 0, said once on stderr.
 ftk_cli_test(analyze.not_redundant ARGS --dh "${_baselines}/4dof.csv" --task pose
-  VALUES size_rad=0 range_1_rad=0 STDERR "not redundant")
+  VALUES size_rad=0 range_1_rad=0 "rel_manipulability=" "rel_manipulability_bound="
+    "post_failure_sigma_min=" "rel_manipulability_theta_1_deg=" STDERR "not redundant")
 # A figure that cannot be computed is an empty cell, never inf or nan: the iiwa stretched out
 # (q = 0) is singular at every traced point, so no condition number is finite there.
 if(FTK_HAVE_URDF)
@@ -501,10 +525,10 @@ if(FTK_PYTHON3)
   ftk_cli_test(analyze.format_json EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" --keys "${_4dof_keys}" json $<TARGET_FILE:ftk_analyze>
       --dh "${_baselines}/4dof.csv"
-    STDOUT "^json: 1 row\\(s\\) of 28 columns agree with the CSV\n$")
+    STDOUT "^json: 1 row\\(s\\) of 35 columns agree with the CSV\n$")
   ftk_cli_test(analyze.format_table EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" table $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/4dof.csv"
-    STDOUT "^table: 1 row\\(s\\) of 28 columns agree with the CSV\n$")
+    STDOUT "^table: 1 row\\(s\\) of 35 columns agree with the CSV\n$")
   # Redundancy 1 with a budget of 3 evaluations: no eq. 7 figure and no locked-joint check, so
   # size_eq7_rad and size_locked_rad are null (design.empty_cells: empty in the CSV).
   ftk_cli_test(design.format_json EXE "${FTK_PYTHON3}"
@@ -902,7 +926,8 @@ ftk_cli_test(map.analyze_pa10 WORKDIR "${_map_one}" SETUP map_one_location
   ARGS --dh "${_baselines}/pa10.csv" --quiet SAVE analyze_pa10.csv)
 set(_same_as_analyze "")
 foreach(_c x_m y_m z_m size_rad optimal_size_rad fraction manifolds min_cond range_1_rad range_2_rad
-    range_3_rad range_4_rad theta_1_deg theta_2_deg theta_3_deg theta_4_deg)
+    range_3_rad range_4_rad theta_1_deg theta_2_deg theta_3_deg theta_4_deg rel_manipulability
+    rel_manipulability_bound post_failure_sigma_min)
   list(APPEND _same_as_analyze "${_c}=analyze_4dof.csv:${_c}")
 endforeach()
 ftk_cli_test(map.one_location_around EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
@@ -915,7 +940,7 @@ ftk_cli_test(map.one_location_file EXE "${_map}" WORKDIR "${_map_one}" FIXTURE m
 # The PA-10 at its table location: the source's 35.90 rad (docs/theory.md §4), as ftk_analyze.
 set(_same_as_analyze "")
 foreach(_c x_m qw qx qy qz size_rad manifolds min_cond range_1_rad range_4_rad range_6_rad
-    theta_4_deg)
+    theta_4_deg rel_manipulability post_failure_sigma_min)
   list(APPEND _same_as_analyze "${_c}=analyze_pa10.csv:${_c}")
 endforeach()
 ftk_cli_test(map.one_location_pa10 EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
@@ -941,7 +966,7 @@ ftk_cli_test(map.unreachable EXE "${_map}"
   ARGS --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/far_locations.csv" --summary summary.csv
   HEADER "${_map_keys}" VALUES index=0 reachable=0 "size_rad=" "fraction=" fault_tolerant=0
     "range_1_rad=" "manifolds=" "complete=" "min_cond=" "theta_1_deg=" "optimal_size_rad~25.1327:25.1328"
-  FILE summary.csv FILE_MATCHES "^locations,measured,reachable,reachability,fault_tolerant,fault_tolerant_fraction,joint_1_fraction,joint_2_fraction,joint_3_fraction,joint_4_fraction,mean_fraction,worst_index,worst_fraction,tolerance\n2,2,1,0\\.5,0,0,1,0,0,0,0\\.58[0-9]*,1,0\\.58[0-9]*,0\\.01\n$"
+  FILE summary.csv FILE_MATCHES "^locations,measured,reachable,reachability,fault_tolerant,fault_tolerant_fraction,joint_1_fraction,joint_2_fraction,joint_3_fraction,joint_4_fraction,mean_fraction,worst_index,worst_fraction,tolerance,rel_manipulability_mean,rel_manipulability_min,rel_manipulability_min_index,rel_manipulability_bound\n2,2,1,0\\.5,0,0,1,0,0,0,0\\.58[0-9]*,1,0\\.58[0-9]*,0\\.01,0\\.[0-9]+,0\\.[0-9]+,1,0\\.5\n$"
   STDERR "\n  region: [^\n]*far_locations\\.csv \\(2 locations\\)\n  measured: 2 of 2 locations\n  reachable: 1 \\(50\\.0 %\\)\n  fault tolerant \\(size >= 99 % of 25\\.13 rad\\): 0 of the reachable \\(0\\.0 %\\)\n    joint 1  \\[####################\\]  100\\.0 % of the reachable locations\n")
 
 # A planar 3-link arm over a 3 x 3 grid of ±0.2 m (tests/apps/data/planar3.csv): joint 1 is
@@ -952,7 +977,7 @@ ftk_cli_test(map.planar_grid EXE "${_map}"
   ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --out rows.csv
     --summary summary.csv
   STDOUT "^$" FILE summary.csv
-  FILE_MATCHES "^locations,[^\n]*,tolerance,fault_tolerant_area_m2\n9,9,9,1,0,0,1,0,0,0\\.[0-9]+,[0-8],0\\.[0-9]+,0\\.01,0\n$")
+  FILE_MATCHES "^locations,[^\n]*,tolerance,fault_tolerant_area_m2,rel_manipulability_mean,rel_manipulability_min,rel_manipulability_min_index,rel_manipulability_bound\n9,9,9,1,0,0,1,0,0,0\\.[0-9]+,[0-8],0\\.[0-9]+,0\\.01,0,0\\.[0-9]+,0\\.[0-9]+,[0-8],0\\.57735026918962[0-9]*\n$")
 ftk_cli_test(map.planar_grid_rows EXE "${_map}"
   ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --format json
   STDOUT "^\\[\n {\"index\": 0, \"x_m\": -0\\.2, \"y_m\": -0\\.2, \"z_m\": 0, \"reachable\": 1, [^\n]*\"range_1_rad\": 6\\.283185307179586, ")
@@ -963,11 +988,11 @@ if(FTK_PYTHON3)
   ftk_cli_test(map.format_json EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" --array --keys "${_map_keys}" json "${_map}"
       --dh "${_baselines}/4dof.csv" --locations "${_apps_data}/far_locations.csv" --quiet
-    STDOUT "^json: 2 row\\(s\\) of 21 columns agree with the CSV\n$")
+    STDOUT "^json: 2 row\\(s\\) of 24 columns agree with the CSV\n$")
   ftk_cli_test(map.format_table EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" table "${_map}" --dh "${_baselines}/4dof.csv"
       --locations "${_apps_data}/far_locations.csv" --quiet
-    STDOUT "^table: 2 row\\(s\\) of 21 columns agree with the CSV\n$")
+    STDOUT "^table: 2 row\\(s\\) of 24 columns agree with the CSV\n$")
   ftk_cli_test(map.help_columns_in_readme EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" readme "${PROJECT_SOURCE_DIR}/README.md" "${_map}")
 endif()
@@ -975,7 +1000,7 @@ endif()
 # --out is written atomically: nothing where it cannot be written (checked before the work), and
 # never over an input.
 ftk_cli_test(map.out EXE "${_map}" ARGS --dh "${_baselines}/4dof.csv" --around 2 --radius 0.01
-  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys}\n0,[^\n]*\n1,[^\n]*\n$")
+  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys},rel_manipulability,rel_manipulability_bound,post_failure_sigma_min\n0,[^\n]*\n1,[^\n]*\n$")
 ftk_cli_test(map.out_unwritable EXE "${_map}" RC 4 TIMEOUT 0.5
   ARGS --dh "${_baselines}/4dof.csv" --sample 1000000 --out no/such/rows.csv
   STDOUT "^$" STDERR "^ftk_map: --out: no/such/rows\\.csv: error: cannot write there")

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "ftk/detail/enum_names.hpp"
@@ -34,6 +35,7 @@
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/arc_set.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/measure/visits.hpp"
 #include "ftk/random.hpp"
 #include "ftk/stop_flag.hpp"
@@ -105,6 +107,7 @@ class RangeEstimator {
         data_(model),
         gram_(model.dof()),
         svd_(model.dof()),
+        gram_rho_(model.dof()),
         ik_(model),
         limits_(model, options.limits),
         P_(model.dof(), model.dof()),
@@ -242,7 +245,8 @@ class RangeEstimator {
   /// Counts theta, whose kinematics are the current ones and analysed (joint -1: a start).
   void visit(int joint, const JointVector& theta) {
     const double cond = by_svd_ ? svd_.condition_number() : gram_.condition_number();
-    result_.visits.add(joint, theta, cond, opt_.visits);
+    const std::optional<double> rho = by_svd_ ? local_rho_min(svd_) : gram_rho_(gram_.J());
+    result_.visits.add(joint, theta, cond, rho, opt_.visits);
   }
 
   /// σ_m/σ_1 from which a point is analysed from J Jᵀ: σ exact to ~ε·κ² ≤ 2e-12 relative.
@@ -257,6 +261,7 @@ class RangeEstimator {
   JacobianGram<T, N> gram_;
   JacobianSvd<T, N> svd_;
   bool by_svd_ = false;  // the point analysed is not well conditioned: svd_ holds it
+  GramRho<T, N> gram_rho_;
   IkSolver<T, N> ik_;
   JointLimits limits_;
   Projector P_;

@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -155,10 +156,13 @@ class ManifoldTracer {
     return result_.interrupted = result_.interrupted || stop_requested(options_.stop);
   }
 
-  void keep_sample(const JointVector& q, int manifold, int branch, double s, double cond) {
+  // `rho`: min_i ρ_i at q (ftk/measure/local.hpp), a candidate for TraceResult::local.
+  void keep_sample(const JointVector& q, int manifold, int branch, double s, double cond,
+                   const std::optional<double>& rho = std::nullopt) {
     traced_.add(q);
+    result_.local.offer(rho, q);
     if (options_.record_samples)
-      result_.samples.push_back({manifold, branch, s, Eigen::VectorXd(q), cond});
+      result_.samples.push_back({manifold, branch, s, Eigen::VectorXd(q), cond, rho});
   }
 
   // Follows one branch from q along t until it closes on its start (with may_close: a regular
@@ -182,7 +186,7 @@ class ManifoldTracer {
            corrector_.condition(),
            options_.step_initial,
            tracer::BranchCoverage<N>(q)};
-    keep_sample(q, manifold, branch, 0, w.cond);
+    keep_sample(q, manifold, branch, 0, w.cond, corrector_.rel_manipulability());
     const double cos_turn = std::cos(deg_to_rad(options_.max_turn_deg));
     double far = 0;  // the furthest the branch has been from its start
     int crawl = 0;   // consecutive steps shorter than 1e-3·step_max
@@ -206,7 +210,7 @@ class ManifoldTracer {
       w.cov.step(w.q, next, ds);
       tracer::add_dexterity(result_, options_.cond_threshold, next, cond_next, w.cond, ds);
       w.s += ds;
-      keep_sample(next, manifold, branch, w.s, cond_next);
+      keep_sample(next, manifold, branch, w.s, cond_next, corrector_.rel_manipulability(v));
       if (cut) break;  // the manifold ends at a joint limit
       if (may_close && tracer::closes_on<N>(start, w.q, next, ds, 4 * options_.step_max, far)) {
         w.cov.step(next, start, tracer::wrapped<N>(start - next).norm());
@@ -247,7 +251,8 @@ class ManifoldTracer {
         const double cond = cut ? corrector_.condition() : kInf;  // a limit before the point
         w.cov.step(w.q, sq, ds);
         w.s += ds;
-        keep_sample(sq, w.manifold, w.branch, w.s, cond);
+        keep_sample(sq, w.manifold, w.branch, w.s, cond,
+                    cut ? corrector_.rel_manipulability() : std::nullopt);
         tracer::add_dexterity(result_, options_.cond_threshold, sq, cond, w.cond, ds);
         if (!cut) graph_.mark_arrival(add_node(sq, w.manifold, queue), w.t);
         return true;

@@ -19,6 +19,7 @@
 #include "ftk/measure/arc_set.hpp"
 #include "ftk/measure/eq7.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/measure/locked_joint.hpp"
 #include "ftk/measure/visits.hpp"
 #include "ftk/stop_flag.hpp"
@@ -70,6 +71,10 @@ struct SizeResult {
   TraceResult traced;     ///< r = 1: the tracer's result (samples when requested)
   Visits visited_locked;  ///< the locked-joint sweep's grid solutions (kept when requested)
   Visits visited_eq7;     ///< eq. 7's starts and steps (kept when requested)
+  /// Local fault tolerance (ftk/measure/local.hpp) at the visited configuration of largest
+  /// min_i ρ_i: for r = 1 over the traced samples, for r ≥ 2 over visited_locked and visited_eq7
+  /// (those of the measures that ran), for r ≤ 0 at q itself.
+  LocalFaultToleranceResult local;
 
   double fraction() const { return optimal_size > 0 ? size / optimal_size : 0; }
 };
@@ -175,6 +180,7 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   if (report.redundancy <= 0) {
     dexterity.consider(report, q);
     report.manifolds = 1;
+    report.local = local_fault_tolerance_at<T, N>(model, q);
     return report;
   }
   const bool traced = report.redundancy == 1 && options.method != SizeMethod::locked;
@@ -218,6 +224,9 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
     both.add_counts(report.visited_eq7);
     report.frac_cond_below = both.fraction();
   }
+  LocalBest best = traced ? report.traced.local : report.visited_locked.local;
+  if (!traced) best.merge(report.visited_eq7.local);
+  report.local = local_fault_tolerance_of<T, N>(model, best);
   // A range of rounding-error size is a single angle: report it as 0.
   for (int i = 0; i < n; ++i)
     if (report.ranges[i] < 1e-9) report.ranges[i] = 0;

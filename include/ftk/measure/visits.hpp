@@ -17,6 +17,7 @@
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/math.hpp"
+#include "ftk/measure/local.hpp"
 
 namespace ftk {
 
@@ -31,6 +32,7 @@ struct Visit {
   int joint = 0;  ///< 0-based: the joint held (locked-joint sweep) or walked (eq. 7); -1: a start
   Eigen::VectorXd theta;  ///< [rad]
   double cond = kInf;     ///< of the task Jacobian; infinite where it is exactly singular
+  std::optional<double> rel_manipulability;  ///< min_i ρ_i (local.hpp); empty: J singular
 };
 
 /// The visited configurations of one measure: counts always, the configurations on request.
@@ -38,15 +40,18 @@ struct Visits {
   long regular = 0;  ///< visits with a finite condition number
   long below = 0;    ///< of those, the ones below VisitOptions::cond_threshold
   std::vector<Visit> samples;
+  LocalBest local;  ///< the largest min_i ρ_i over the visits (local.hpp), and where
 
+  /// Counts theta, of condition number `cond` and min_i ρ_i `rho` (empty: J singular).
   template <typename Derived>
   void add(int joint, const Eigen::MatrixBase<Derived>& theta, double cond,
-           const VisitOptions& options) {
+           const std::optional<double>& rho, const VisitOptions& options) {
     if (std::isfinite(cond)) {
       ++regular;
       if (cond < options.cond_threshold) ++below;
     }
-    if (options.record) samples.push_back({joint, Eigen::VectorXd(theta), cond});
+    local.offer(rho, theta);
+    if (options.record) samples.push_back({joint, Eigen::VectorXd(theta), cond, rho});
   }
 
   /// The counts of both (the samples stay where they are).
@@ -77,6 +82,9 @@ class ConditionProbe {
     svd_.compute(data_);
     return svd_.condition_number();
   }
+
+  /// min_i ρ_i at the configuration of the last call (local.hpp); empty where J is singular.
+  std::optional<double> rel_manipulability() const { return local_rho_min(svd_); }
 
  private:
   const Model<N>* model_;

@@ -91,6 +91,15 @@ struct RegionSummary {
   /// [m^cell_dimension].
   std::optional<double> fault_tolerant_measure;
   int cell_dimension = 0;
+  /// Local fault tolerance (ftk/measure/local.hpp) over the reachable locations where it was
+  /// computed: the mean and the minimum of each location's best worst-case relative
+  /// manipulability (LocationResult::size.local), the location of the minimum (lowest index of
+  /// a tie; -1: none), and the bound √(r/n) (map_locations sets it; empty for r < 0).
+  std::optional<double> rel_manipulability_mean;
+  std::optional<double> rel_manipulability_min;
+  int rel_manipulability_min_index = -1;
+  std::optional<double> rel_manipulability_bound;
+  int rel_manipulability_locations = 0;  ///< reachable locations where it was computed
 };
 
 struct MapResult {
@@ -110,13 +119,21 @@ inline RegionSummary summarize_region(const std::vector<LocationResult>& locatio
   RegionSummary s;
   s.locations = static_cast<int>(locations.size());
   s.joint_fault_tolerant.assign(dof, 0);
-  double fractions = 0;
+  double fractions = 0, rho_sum = 0;
   for (std::size_t i = 0; i < locations.size(); ++i) {
     const LocationResult& r = locations[i];
     if (!r.measured) continue;
     ++s.measured;
     if (!r.reachable) continue;
     ++s.reachable;
+    if (const std::optional<double>& rho = r.size.local.rel_manipulability) {
+      ++s.rel_manipulability_locations;
+      rho_sum += *rho;
+      if (!s.rel_manipulability_min || *rho < *s.rel_manipulability_min) {
+        s.rel_manipulability_min = rho;
+        s.rel_manipulability_min_index = static_cast<int>(i);
+      }
+    }
     s.fault_tolerant += r.fault_tolerant;
     for (int j = 0; j < dof; ++j) s.joint_fault_tolerant[j] += r.joint_fault_tolerant[j];
     fractions += r.fraction();
@@ -129,6 +146,8 @@ inline RegionSummary summarize_region(const std::vector<LocationResult>& locatio
       s.joint_fractions.push_back(static_cast<double>(s.joint_fault_tolerant[j]) / s.reachable);
     s.mean_fraction = fractions / s.reachable;
   }
+  if (s.rel_manipulability_locations > 0)
+    s.rel_manipulability_mean = rho_sum / s.rel_manipulability_locations;
   if (region.cell_measure) s.fault_tolerant_measure = s.fault_tolerant * *region.cell_measure;
   s.cell_dimension = region.cell_dimension;
   return s;

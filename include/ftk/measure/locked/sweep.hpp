@@ -177,7 +177,8 @@ class LockedJointSweep {
   void mark_reachable(int j, JointVector& q) {
     grid_.mark_reachable(j, q, ik_.joint());
     const JointVector& solution = grid_.solution(j);
-    result_.visits.add(ik_.joint(), solution, probe_(solution), opt_.visits);
+    const double cond = probe_(solution);
+    result_.visits.add(ik_.joint(), solution, cond, probe_.rel_manipulability(), opt_.visits);
   }
 
   /// Refines the boundary between the reachable angle a (solution q_a) and the angle b that

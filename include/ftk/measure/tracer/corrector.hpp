@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
@@ -24,6 +25,7 @@
 #include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/measure/tracer/trace_result.hpp"
 
 namespace ftk::tracer {
@@ -53,6 +55,7 @@ class Corrector {
         g_(model.dof()),
         gram_(model.dof()),
         svd_(model.dof()),
+        gram_rho_(model.dof()),
         x_d_(Eigen::Isometry3d::Identity()) {}
 
   void set_target(const Eigen::Isometry3d& x_d) { x_d_ = x_d; }
@@ -157,6 +160,20 @@ class Corrector {
     ensure_svd();
     return svd_;
   }
+  /// min_i ρ_i (ftk/measure/local.hpp) at the point last analysed: from its SVD where it was
+  /// computed, else from J Jᵀ (a regular point); empty where J is singular or nothing was
+  /// analysed. Reads the analysis, changes nothing.
+  std::optional<double> rel_manipulability() {
+    if (svd_valid_) return local_rho_min(svd_);
+    if (!analysed_) return std::nullopt;
+    return gram_rho_(gram_.J());
+  }
+  /// min_i ρ_i from the unit tangent v of the point last analysed (the unit null vector for
+  /// redundancy 1, so ρ_i = |v_i|); empty where J is singular.
+  std::optional<double> rel_manipulability(const JointVector& v) const {
+    if (!(sigma_ratio() > kLocalSingularRatio)) return std::nullopt;
+    return v.cwiseAbs().minCoeff();
+  }
   /// Whether the point last analysed needed no SVD (σ_m/σ_1 ≥ kGramRatio).
   bool regular() const { return analysed_ && !svd_valid_; }
   /// The kinematics at the point last corrected or evaluated.
@@ -239,6 +256,7 @@ class Corrector {
   Eigen::LLT<Eigen::Matrix<double, m, m>> llt_;
   JacobianGram<T, N> gram_;
   JacobianSvd<T, N> svd_;
+  GramRho<T, N> gram_rho_;
   bool analysed_ = false;   // gram_ is at the current kinematics
   bool svd_valid_ = false;  // svd_ is at the current kinematics
   Eigen::Isometry3d x_d_;

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "ftk/math.hpp"
 #include "ftk/measure/arc_set.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/stop_flag.hpp"
 
 namespace ftk {
@@ -42,6 +44,9 @@ struct TraceSample {
   double s = 0;  ///< arc length along the branch [rad]
   Eigen::VectorXd theta;
   double cond = kInf;
+  /// min_i ρ_i there (ftk/measure/local.hpp); empty where J is singular, at the singular
+  /// points and along the walks through singular sets.
+  std::optional<double> rel_manipulability;
 };
 
 struct SingularPoint {
@@ -62,6 +67,8 @@ struct TraceResult {
   double arc_below_threshold = 0;  ///< arc length where cond < threshold
   double min_cond = kInf;
   Eigen::VectorXd min_cond_theta;
+  /// The largest min_i ρ_i over the samples (ftk/measure/local.hpp), and where.
+  LocalBest local;
   long steps = 0;
   bool complete = true;      ///< false when a budget or a stop cut a branch
   bool interrupted = false;  ///< TraceOptions::stop ended the trace early

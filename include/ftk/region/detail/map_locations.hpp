@@ -16,6 +16,7 @@
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/random.hpp"
 #include "ftk/region/map.hpp"
@@ -173,6 +174,8 @@ MapResult map_locations(const Model<N>& model, const Eigen::VectorXd& reference,
     }
   for (std::size_t i = 0; i < count; ++i) out.locations[i].location = region.locations[i];
   out.summary = summarize_region(out.locations, n, region);
+  if (out.redundancy >= 0)
+    out.summary.rel_manipulability_bound = rel_manipulability_bound(n, TaskTraits<T>::m);
   return out;
 }
 
