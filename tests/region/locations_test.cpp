@@ -235,6 +235,30 @@ TEST(RegionSummary, CountsSharesOfTheReachableAndTheWorstLocation) {
   EXPECT_TRUE(none.joint_fractions.empty());
   EXPECT_EQ(none.worst, -1);
   EXPECT_FALSE(none.fault_tolerant_measure);
+  EXPECT_FALSE(none.rel_manipulability_mean);
+  EXPECT_EQ(none.rel_manipulability_min_index, -1);
+}
+
+// The local figures of a region: the mean and minimum of the reachable locations' best
+// worst-case relative manipulability where it was computed, and where the minimum is.
+TEST(RegionSummary, LocalRelativeManipulability) {
+  const double t = ftk::kTwoPi;
+  std::vector<ftk::LocationResult> map = {
+      reached(2 * t, 2 * t, {t, t}, 0.01), reached(2 * t, 2 * t, {t, t}, 0.01),
+      reached(2 * t, 2 * t, {t, t}, 0.01), reached(2 * t, 2 * t, {t, t}, 0.01)};
+  map[0].size.local.rel_manipulability = 0.3;
+  map[1].size.local.rel_manipulability = 0.1;  // the minimum
+  map[2].size.local.rel_manipulability = 0.1;  // a tie: the lower index stays
+  // map[3]: no regular configuration visited, not counted
+  ftk::LocationResult unreachable;
+  unreachable.measured = true;
+  unreachable.size.local.rel_manipulability = 0.01;  // not reachable: not counted either
+  map.push_back(unreachable);
+  const ftk::RegionSummary s = ftk::summarize_region(map, 2, ftk::Region());
+  EXPECT_EQ(s.rel_manipulability_locations, 3);
+  EXPECT_DOUBLE_EQ(*s.rel_manipulability_mean, (0.3 + 0.1 + 0.1) / 3);
+  EXPECT_DOUBLE_EQ(*s.rel_manipulability_min, 0.1);
+  EXPECT_EQ(s.rel_manipulability_min_index, 1);
 }
 
 }  // namespace ftk_test
