@@ -9,7 +9,8 @@ of the trace: the planar Jacobian from the link angles (column i = (-(y - y_i), 
 y_i) the origin of joint i) and min_i rho_i from the determinant formula
 rho_i^2 = det(iJ iJ^T) / det(J J^T), the determinants of 2 x k matrices by Cauchy-Binet (the sum
 of the squared 2 x 2 minors). It requires:
-  - the trace's rel_manipulability equal to it (1e-9; 1e-5 within sigma_m/sigma_1 < 1e-4 of a
+  - the trace's rel_manipulability equal to it (1e-9, or its square to 1e-12, since both sides
+    compute rho_i^2 by a difference; 1e-5 and 1e-8 within sigma_m/sigma_1 < 1e-4 of a
     singularity, where both lose digits), or empty only where J is (nearly) singular;
   - the row's rel_manipulability equal to the largest of them over the trace (1e-9), and to the
     value at the row's rel_manipulability_theta_i_deg (1e-9);
@@ -164,8 +165,10 @@ def main():
         if rho is None:
             fail("trace line %d: rel_manipulability %s where J is singular" % (number, cell))
         # Near a singular point both sides lose digits (~1e-16 / ratio): a looser check there.
+        # Both compute rho_i^2 (a difference of near-equal numbers for a tiny rho_i): compare
+        # the squares too, to 1e-12.
         tol = 1e-9 if ratio > 1e-4 else 1e-5
-        if abs(float(cell) - rho) > tol:
+        if abs(float(cell) - rho) > tol and abs(float(cell) ** 2 - rho ** 2) > 1e-3 * tol:
             fail("trace line %d: rel_manipulability %s, closed form %.17g" % (number, cell, rho))
         compared += 1
         best = rho if best is None else max(best, rho)
