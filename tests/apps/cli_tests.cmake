@@ -864,7 +864,7 @@ endif()
 set(_joint_full "\\[####################\\]  360\\.0 of 360\\.0 deg  100\\.0 %")
 ftk_cli_test(analyze.summary_4dof ARGS --dh "${_baselines}/4dof.csv"
   VALUES "size_rad~14.62:14.72"
-  STDERR "^ftk_analyze: [^\n]*/4dof\\.csv\n  4 joints, task position \\(m = 3, redundancy 1\\), standard DH\n  configuration \\[deg\\]: 0, 180, 180, 145 \\(the table's theta_deg column\\)\n  task Jacobian: rank 3 of 3, [^\n]*\n  size: 14\\.(6[2-9]|7[0-2]) of 25\\.13 rad \\(58\\.[0-9] %\\)\n    joint 1  ${_joint_full}\n    joint 2  \\[#*-*\\]  13[1-6]\\.[0-9] of 360\\.0 deg   3[678]\\.[0-9] %\n    joint 3  \\[#*-*\\]  1(2[4-9]|30)\\.[0-9] of 360\\.0 deg   3[4-6]\\.[0-9] %\n    joint 4  \\[#*-*\\]  2(1[6-9]|2[01])\\.[0-9] of 360\\.0 deg   6[01]\\.[0-9] %\n  fault tolerance limited by joints 2, 3 and 4 \\(below 99 % of the range\\)\n$")
+  STDERR "^ftk_analyze: [^\n]*/4dof\\.csv\n  4 joints, task position \\(m = 3, redundancy 1\\), standard DH\n  configuration \\[deg\\]: 0, 180, 180, 145 \\(the table's theta_deg column\\)\n  task Jacobian: rank 3 of 3, [^\n]*\n  size: 14\\.(6[2-9]|7[0-2]) of 25\\.13 rad \\(58\\.[0-9] %\\)\n    joint 1  ${_joint_full}\n    joint 2  \\[#*-*\\]  13[1-6]\\.[0-9] of 360\\.0 deg   3[678]\\.[0-9] %\n    joint 3  \\[#*-*\\]  1(2[4-9]|30)\\.[0-9] of 360\\.0 deg   3[4-6]\\.[0-9] %\n    joint 4  \\[#*-*\\]  2(1[6-9]|2[01])\\.[0-9] of 360\\.0 deg   6[01]\\.[0-9] %\n  fault tolerance limited by joints 2, 3 and 4 \\(below 99 % of the range\\)\n  local: best worst-case relative manipulability [0-9.]+ of the bound sqrt\\(r/n\\) = 0\\.5 \\([0-9.]+ %\\), joint [1-4] the worst there\n    reached at \\[deg\\]: [^\n]*\n    worst-case post-failure sigma_min there: [0-9.e-]+\n$")
 # --quiet: the same row, nothing on stderr.
 ftk_cli_test(analyze.quiet ARGS --dh "${_baselines}/4dof.csv" --quiet VALUES "size_rad~14.62:14.72"
   STDERR "^$")
@@ -911,7 +911,7 @@ set_tests_properties(cli.analyze.progress_measure PROPERTIES TIMEOUT 120)
 # ---- ftk_map ------------------------------------------------------------------------------------
 set(_map "$<TARGET_FILE:ftk_map>")
 set(_apps_data "${CMAKE_CURRENT_SOURCE_DIR}/apps/data")
-set(_map_keys "index,x_m,y_m,z_m,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,limits")
+set(_map_keys "index,x_m,y_m,z_m,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,limits,rel_manipulability,rel_manipulability_bound,post_failure_sigma_min")
 ftk_cli_test(map.help EXE "${_map}" ARGS --help
   STDOUT "--dh FILE.*--tolerance.*--threads.*--grid GRID.*--locations FILE.*--around K.*--sample K.*Columns [^\n]*\n  index  +-  +[^\n]*\n.*\n  fault_tolerant  +-  +1 when size_rad >= [^\n]*\n.*Columns of --summary FILE[^\n]*\n.*\n  fault_tolerant_volume_m3  +m\\^3  .*Exit codes:.*2  usage error \\(bad option, no --dh or --urdf, not exactly one of --grid.*3  input error [^\n]*\n[^\n]*--locations.*5  interrupted")
 ftk_cli_test(map.version EXE "${_map}" ARGS --version STDOUT "^ftk_map ${PROJECT_VERSION}\n$")
@@ -945,7 +945,7 @@ foreach(_c x_m qw qx qy qz size_rad manifolds min_cond range_1_rad range_4_rad r
 endforeach()
 ftk_cli_test(map.one_location_pa10 EXE "${_map}" WORKDIR "${_map_one}" FIXTURE map_one_location
   ARGS --dh "${_baselines}/pa10.csv" --around 1 --radius 0 --angle 0 --quiet
-  HEADER "index,x_m,y_m,z_m,qw,qx,qy,qz,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,range_5_rad,range_6_rad,range_7_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,theta_5_deg,theta_6_deg,theta_7_deg,limits"
+  HEADER "index,x_m,y_m,z_m,qw,qx,qy,qz,reachable,size_rad,optimal_size_rad,fraction,fault_tolerant,range_1_rad,range_2_rad,range_3_rad,range_4_rad,range_5_rad,range_6_rad,range_7_rad,manifolds,complete,min_cond,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg,theta_5_deg,theta_6_deg,theta_7_deg,limits,rel_manipulability,rel_manipulability_bound,post_failure_sigma_min"
   VALUES "size_rad~35.85:35.95"
   SAME_VALUES ${_same_as_analyze})
 
@@ -973,11 +973,14 @@ ftk_cli_test(map.unreachable EXE "${_map}"
 # fault tolerant exactly where |p| <= l2 + l3 - l1 = 0.3 m (the circle its elbow runs on stays
 # within the reach l2 + l3 of the location and outside |l2 - l3|), so at all 9 points; joints 2
 # and 3 nowhere (each would need |p| >= 1.5 m and <= 0.3 m at once), nor the whole arm: area 0.
+# Locally: the centre (location 4) lies on joint 1's axis, where the manifold is joint 1 turning
+# alone (null vector e_1), so ρ_2 = ρ_3 = 0 and the region's smallest rel_manipulability is
+# there (≈ 0); the bound is √(1/3).
 ftk_cli_test(map.planar_grid EXE "${_map}"
   ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --out rows.csv
     --summary summary.csv
   STDOUT "^$" FILE summary.csv
-  FILE_MATCHES "^locations,[^\n]*,tolerance,fault_tolerant_area_m2,rel_manipulability_mean,rel_manipulability_min,rel_manipulability_min_index,rel_manipulability_bound\n9,9,9,1,0,0,1,0,0,0\\.[0-9]+,[0-8],0\\.[0-9]+,0\\.01,0,0\\.[0-9]+,0\\.[0-9]+,[0-8],0\\.57735026918962[0-9]*\n$")
+  FILE_MATCHES "^locations,[^\n]*,tolerance,fault_tolerant_area_m2,rel_manipulability_mean,rel_manipulability_min,rel_manipulability_min_index,rel_manipulability_bound\n9,9,9,1,0,0,1,0,0,0\\.[0-9]+,[0-8],0\\.[0-9]+,0\\.01,0,0\\.[0-9]+,[0-9.e-]+,4,0\\.57735026918962[0-9]*\n$")
 ftk_cli_test(map.planar_grid_rows EXE "${_map}"
   ARGS --dh "${_apps_data}/planar3.csv" --grid=-0.2:0.2:3,-0.2:0.2:3 --quiet --format json
   STDOUT "^\\[\n {\"index\": 0, \"x_m\": -0\\.2, \"y_m\": -0\\.2, \"z_m\": 0, \"reachable\": 1, [^\n]*\"range_1_rad\": 6\\.283185307179586, ")
@@ -1000,7 +1003,7 @@ endif()
 # --out is written atomically: nothing where it cannot be written (checked before the work), and
 # never over an input.
 ftk_cli_test(map.out EXE "${_map}" ARGS --dh "${_baselines}/4dof.csv" --around 2 --radius 0.01
-  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys},rel_manipulability,rel_manipulability_bound,post_failure_sigma_min\n0,[^\n]*\n1,[^\n]*\n$")
+  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys}\n0,[^\n]*\n1,[^\n]*\n$")
 ftk_cli_test(map.out_unwritable EXE "${_map}" RC 4 TIMEOUT 0.5
   ARGS --dh "${_baselines}/4dof.csv" --sample 1000000 --out no/such/rows.csv
   STDOUT "^$" STDERR "^ftk_map: --out: no/such/rows\\.csv: error: cannot write there")
