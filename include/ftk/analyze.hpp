@@ -19,6 +19,7 @@
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/measure/two_failures.hpp"
 #include "ftk/progress.hpp"
 #include "ftk/stop_flag.hpp"
 
@@ -42,6 +43,10 @@ struct AnalyzeOptions {
   /// Counters for a watcher (ftk/progress.hpp): find_max's starts done of total and the
   /// largest screened size so far.
   Progress* progress = nullptr;
+  /// 2: also the two-failure measure (ftk/measure/two_failures.hpp) at the location measured,
+  /// seeded by the configurations the size measure visited; 1: the size measure only.
+  int failures = 1;
+  TwoFailureOptions pairs;  ///< the two-failure measure's options (its stop is options.stop)
 };
 
 struct AnalyzeResult {
@@ -54,6 +59,7 @@ struct AnalyzeResult {
   std::optional<SizeResult> size;  ///< when options.measure
   bool outside_limits = false;     ///< the limits apply and q lies outside them
   bool interrupted = false;        ///< options.stop ended find_max's search or the measure early
+  std::optional<TwoFailureResult> two_failures;  ///< when options.measure and failures == 2
 };
 
 struct FindSingularityResult {
@@ -66,6 +72,9 @@ namespace detail {
 template <Task T, int N>
 AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q,
                             const AnalyzeOptions& options);
+template <Task T, int N>
+TwoFailureResult two_failures_shape(const DhTable& table, const Eigen::VectorXd& q,
+                                    const AnalyzeOptions& options);
 template <Task T, int N>
 FindSingularityResult find_singularity_shape(const DhTable& table, const Eigen::VectorXd& q,
                                              const AnalyzeOptions& options);
@@ -85,6 +94,17 @@ AnalyzeResult analyze(const DhTable& table, const Eigen::VectorXd& q,
 template <int Defer = 0>
 AnalyzeResult analyze(const DhTable& table, const AnalyzeOptions& options = {}) {
   return analyze<Defer>(table, table.configuration(), options);
+}
+
+/// The two-failure measure alone (docs/theory.md §3.7) of the location f(q), from q and
+/// options.pairs (the size measure does not run; options.stop applies).
+template <int Defer = 0>  // a template so that only a program calling it instantiates the shapes
+TwoFailureResult two_failures(const DhTable& table, const Eigen::VectorXd& q,
+                              const AnalyzeOptions& options = {}) {
+  detail::check_configuration("two_failures", table, q);
+  return detail::dispatch_shape(table, options.task, [&](auto t, auto n) {
+    return detail::two_failures_shape<decltype(t)::value, decltype(n)::value>(table, q, options);
+  });
 }
 
 /// Drives the arm from q to a singular configuration of its task Jacobian (docs/theory.md §3),

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "ftk/analyze.hpp"
 #include "ftk/kinematics/data.hpp"
@@ -12,6 +13,7 @@
 #include "ftk/kinematics/model.hpp"
 #include "ftk/math.hpp"
 #include "ftk/measure/joint_limits.hpp"
+#include "ftk/measure/two_failures.hpp"
 #include "ftk/random.hpp"
 
 namespace ftk::detail {
@@ -62,6 +64,29 @@ Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
   return best_q;
 }
 
+/// The configurations the size measure visited (the traced samples, the locked-joint sweep's and
+/// eq. 7's solutions), after q: the two-failure measure's seeds.
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> visited_configurations(
+    const Eigen::Matrix<double, N, 1>& q, const SizeResult& size) {
+  std::vector<Eigen::Matrix<double, N, 1>> seeds{q};
+  for (const TraceSample& t : size.traced.samples) seeds.emplace_back(t.theta);
+  for (const Visit& v : size.visited_locked.samples) seeds.emplace_back(v.theta);
+  for (const Visit& v : size.visited_eq7.samples) seeds.emplace_back(v.theta);
+  return seeds;
+}
+
+template <Task T, int N>
+TwoFailureResult two_failures_shape(const DhTable& table, const Eigen::VectorXd& q_in,
+                                    const AnalyzeOptions& options) {
+  const Model<N> model(table);
+  const Eigen::Matrix<double, N, 1> q = q_in;
+  TwoFailureOptions pairs = options.pairs;
+  pairs.stop = options.stop;
+  pairs.limits = options.size.limits;
+  return two_failure_measure<T, N>(model, q, pairs);
+}
+
 template <Task T, int N>
 AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
                             const AnalyzeOptions& options) {
@@ -90,8 +115,23 @@ AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
   }
   SizeOptions size = options.size;
   size.stop = options.stop;
+  if (options.failures >= 2) size.manifolds.trace.record_samples = true;  // the pairs' seeds
   result.size = measure_size<T, N>(model, q, size);
   result.interrupted = result.interrupted || result.size->interrupted;
+  if (options.failures >= 2) {
+    TwoFailureOptions pairs = options.pairs;
+    pairs.stop = options.stop;
+    pairs.limits = options.size.limits;
+    result.two_failures = two_failure_measure<T, N>(
+        model, data.tool, visited_configurations<N>(q, *result.size), pairs);
+    result.interrupted =
+        result.interrupted || result.two_failures->status == TwoFailureStatus::interrupted;
+    if (!options.size.manifolds.trace.record_samples) {  // not asked for: drop them
+      result.size->traced.samples.clear();
+      result.size->visited_locked.samples.clear();
+      result.size->visited_eq7.samples.clear();
+    }
+  }
   return result;
 }
 
@@ -113,6 +153,8 @@ FindSingularityResult find_singularity_shape(const DhTable& table, const Eigen::
 // empty for the definition ftk::precompiled compiles.
 #define FTK_DETAIL_ANALYZE_INSTANCES(EXTERN, task, N)                                              \
   EXTERN template ftk::AnalyzeResult ftk::detail::analyze_shape<ftk::Task::task, N>(               \
+      const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                    \
+  EXTERN template ftk::TwoFailureResult ftk::detail::two_failures_shape<ftk::Task::task, N>(       \
       const ftk::DhTable&, const Eigen::VectorXd&, const ftk::AnalyzeOptions&);                    \
   EXTERN template ftk::FindSingularityResult                                                       \
   ftk::detail::find_singularity_shape<ftk::Task::task, N>(                                         \

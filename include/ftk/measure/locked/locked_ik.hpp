@@ -1,5 +1,6 @@
 // The solver of the locked-joint sweep (docs/theory.md §3.4): inverse kinematics to x_d with
-// one joint held at a given angle (its Jacobian column left out), where a solution outside the
+// one joint held at a given angle (its Jacobian column left out) — or two, for the two-failure
+// measure (ftk/measure/two_failures.hpp) — where a solution outside the
 // joint limits (when they apply) is no solution; and the sweep's budget, a number of IK solves
 // and an optional time limit, checked before every solve.
 #pragma once
@@ -54,10 +55,18 @@ class LockedIk {
   /// Holds joint i from now on (and frees the joint held before).
   void lock(int i) {
     joint_ = i;
+    second_ = -1;
     locked_.setConstant(false);
     locked_[i] = true;
   }
+  /// Holds joints i and j (i ≠ j) from now on, for solve_at(q, a, b).
+  void lock_pair(int i, int j) {
+    lock(i);
+    second_ = j;
+    locked_[j] = true;
+  }
   int joint() const { return joint_; }
+  int second_joint() const { return second_; }
 
   /// IK from q (the locked joint, if any, held where it is).
   IkResult solve(JointVector& q) {
@@ -73,6 +82,18 @@ class LockedIk {
     ++solves_;
     IkResult r = solve_polished(q);
     q[joint_] = at;
+    if (!q.allFinite() || (r.converged() && !limits_.inside(q))) r.status = IkStatus::stalled;
+    return r;
+  }
+
+  /// IK from q with the two joints of lock_pair moved to a and b and held there.
+  IkResult solve_at(JointVector& q, double a, double b) {
+    q[joint_] = a;
+    q[second_] = b;
+    ++solves_;
+    IkResult r = solve_polished(q);
+    q[joint_] = a;
+    q[second_] = b;
     if (!q.allFinite() || (r.converged() && !limits_.inside(q))) r.status = IkStatus::stalled;
     return r;
   }
@@ -156,6 +177,7 @@ class LockedIk {
   JointLimits limits_;
   LockMask locked_;
   int joint_ = 0;
+  int second_ = -1;
   long solves_ = 0;
   std::chrono::steady_clock::time_point start_time_;
   LockedJointStatus abort_ = LockedJointStatus::complete;
