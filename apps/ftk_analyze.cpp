@@ -11,7 +11,9 @@
 #include <Eigen/Geometry>
 #include <atomic>
 #include <cmath>
+#include <cstddef>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,21 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"size_locked_rad", "rad", "the locked-joint measure (--verify-locked, redundancy >= 2)"},
     {"size_eq7_rad", "rad", "the eq. 7 estimate (redundancy >= 2)"},
     {"theta_i_deg", "deg", "the configuration measured"},
+    {"pair_i_j", "-",
+     "--failures 2: share of (theta_i, theta_j) locked pairs still reaching (i < j)"},
+    {"pair_mean", "-", "--failures 2: their mean, the two-failure size (0 for redundancy < 2)"},
+    {"pair_worst", "-", "--failures 2: the smallest pair_i_j"},
+    {"pair_worst_pair", "-", "--failures 2: its joints, as i-j"},
+    {"pair_step_deg", "deg", "--failures 2: grid step of the locked angles (--pair-step)"},
+    {"pair_status", "-", "--failures 2: complete, budget, interrupted, no_solution, not_redundant"},
+};
+
+/// The columns of --trace-pairs.
+const std::vector<ftk::app::ColumnDoc> kPairTraceColumns = {
+    {"i, j", "-", "the locked joints (1-based, i < j)"},
+    {"phi_i_deg, phi_j_deg", "deg", "their locked angles, a grid cell"},
+    {"reachable", "-", "1 if a configuration with those angles reaches the location, else 0"},
+    {"theta_k_deg", "deg", "that configuration (empty when not reachable)"},
 };
 
 /// The columns of --trace.
@@ -64,7 +81,8 @@ std::string columns_footer() {
   return ftk::app::columns_help(
              "Columns (CSV header = JSON keys; i = 1..n; empty cell / JSON null: not computed):",
              kColumns) +
-         ftk::app::columns_help("Columns of --trace FILE (CSV):", kTraceColumns);
+         ftk::app::columns_help("Columns of --trace FILE (CSV):", kTraceColumns) +
+         ftk::app::columns_help("Columns of --trace-pairs FILE (CSV):", kPairTraceColumns);
 }
 
 /// The configurations the measure visited as CSV: manifold,branch,s_rad,theta_1_deg..theta_n_deg,
@@ -95,6 +113,29 @@ std::string format_trace(const ftk::SizeResult& r, int n) {
   return s;
 }
 
+/// The two-failure grid as CSV: i,j,phi_i_deg,phi_j_deg,reachable,theta_1_deg..theta_n_deg,
+/// one row per cell of every pair (with limits, the cells outside them as unreachable).
+std::string format_pair_trace(const ftk::TwoFailureResult& r, int n) {
+  std::string s = "i,j,phi_i_deg,phi_j_deg,reachable";
+  for (int k = 0; k < n; ++k) s += ",theta_" + std::to_string(k + 1) + "_deg";
+  s += '\n';
+  const int K = r.grid;
+  for (const ftk::PairArea& p : r.pairs) {
+    if (p.cells_found.size() != static_cast<std::size_t>(K) * K) continue;
+    const std::string ij = std::to_string(p.i + 1) + "," + std::to_string(p.j + 1) + ",";
+    for (int a = 0; a < K; ++a)
+      for (int b = 0; b < K; ++b) {
+        const ftk::PairCell& c = p.cells_found[static_cast<std::size_t>(a) * K + b];
+        s += ij + ftk::io::format_angle_deg(-ftk::kPi + a * r.step) + "," +
+             ftk::io::format_angle_deg(-ftk::kPi + b * r.step) + (c.reachable ? ",1" : ",0");
+        for (int k = 0; k < n; ++k)
+          s += "," + (c.reachable ? ftk::io::format_angle_deg(c.theta[k]) : std::string());
+        s += '\n';
+      }
+  }
+  return s;
+}
+
 /// The command line of ftk_analyze.
 struct Cli {
   static constexpr const char* kUsageErrors =
@@ -106,7 +147,9 @@ struct Cli {
   bool quiet = false;
   double locked_step_deg = 1.0, cond_threshold = 10;
   int ik_starts = 32, find_max_starts = 2000;
-  std::string trace_path;
+  int failures = 1, threads = 1;
+  double pair_step_deg = 5.0;
+  std::string trace_path, trace_pairs_path;
   ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
 
   void add_options(CLI::App& app) {
@@ -155,6 +198,22 @@ struct Cli {
                          "columns as keys) or table (one aligned 'column  value' line each)")
         ->type_name("FORMAT")
         ->default_str("csv");
+    measure_only.push_back(ftk::app::add_checked(
+        app, "--failures", failures,
+        "1: the size (default); 2: also the two-failure measure, every pair of joints locked "
+        "(columns pair_*)",
+        CLI::Range(1, 2)));
+    ftk::app::add_checked(app, "--pair-step", pair_step_deg,
+                          "Grid step of the two locked angles of --failures 2 [deg]",
+                          CLI::Range(0.25, 45.0));
+    measure_only.push_back(
+        app.add_option("--trace-pairs", trace_pairs_path,
+                       "--failures 2: write the grid of every pair as CSV (columns below)")
+            ->type_name("FILE"));
+    ftk::app::add_checked(app, "--threads", threads,
+                          "Worker threads for the pairs of --failures 2 (the row does not depend "
+                          "on it)",
+                          CLI::Range(1, 1024));
     for (CLI::Option* o : measure_only) to_dh_flag->excludes(o);
     app.footer(columns_footer);
     app.add_flag("--quiet", quiet,
@@ -192,6 +251,11 @@ struct Cli {
     o.size.locked.step = ftk::deg_to_rad(locked_step_deg);
     o.size.locked.seed = common.seed;
     o.size.eq7.seed = common.seed;
+    o.failures = failures;
+    o.pairs.step = ftk::deg_to_rad(pair_step_deg);
+    o.pairs.seed = common.seed;
+    o.pairs.threads = threads;
+    o.pairs.record_cells = !trace_pairs_path.empty();
     return o;
   }
 };
@@ -234,6 +298,30 @@ void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
     add(row, "theta_" + std::to_string(i + 1) + "_deg", ftk::io::format_angle_deg(r.q[i]));
 }
 
+/// The --failures 2 columns (docs/theory.md §5): pair_i_j per pair, their mean and the worst
+/// pair, the grid step and the status. Redundancy < 2: every figure 0 by definition. A measure
+/// a signal cut short has empty figures.
+void add_pairs(CsvRow& row, const ftk::AnalyzeResult& r) {
+  const ftk::TwoFailureResult& t = *r.two_failures;
+  const bool cut = t.status == ftk::TwoFailureStatus::interrupted;
+  const auto figure = [cut](double x) { return cut ? std::nullopt : std::optional(x); };
+  for (int i = 0; i < r.dof; ++i)
+    for (int j = i + 1; j < r.dof; ++j) {
+      std::optional<double> f = figure(0.0);  // not_redundant: 0 by definition
+      for (const ftk::PairArea& p : t.pairs)
+        if (p.i == i && p.j == j) f = figure(p.fraction);
+      add(row, "pair_" + std::to_string(i + 1) + "_" + std::to_string(j + 1), f);
+    }
+  add(row, "pair_mean", figure(t.mean));
+  add(row, "pair_worst", figure(t.worst_fraction()));
+  add(row, "pair_worst_pair",
+      t.worst >= 0 && !cut
+          ? std::to_string(t.pairs[t.worst].i + 1) + "-" + std::to_string(t.pairs[t.worst].j + 1)
+          : std::string());
+  add(row, "pair_step_deg", ftk::rad_to_deg(t.step));
+  add(row, "pair_status", ftk::to_string(t.status));
+}
+
 /// What a reader of the row should know about how it was measured.
 void warn(const ftk::AnalyzeResult& r) {
   if (!r.size) return;
@@ -253,6 +341,40 @@ void warn(const ftk::AnalyzeResult& r) {
                  "estimate)\n";
   if (!r.size->complete && !r.size->interrupted)
     std::cerr << "ftk_analyze: a budget cut the measure short; the size is a lower bound\n";
+  if (!r.two_failures) return;
+  switch (r.two_failures->status) {
+    case ftk::TwoFailureStatus::not_redundant:
+      std::cerr << "ftk_analyze: --failures 2: redundancy " << r.redundancy
+                << " < 2: two locked joints leave fewer joints than the task needs, so every "
+                   "pair_i_j is 0 by definition (not computed)\n";
+      break;
+    case ftk::TwoFailureStatus::budget:
+    case ftk::TwoFailureStatus::time_limit:
+      std::cerr << "ftk_analyze: --failures 2: a budget cut the pair measure short; the pair "
+                   "figures are lower bounds\n";
+      break;
+    case ftk::TwoFailureStatus::interrupted:
+      std::cerr << "ftk_analyze: interrupted: the pair measure stopped early; its figures are "
+                   "left empty\n";
+      break;
+    default:
+      break;
+  }
+}
+
+/// The summary line of --failures 2.
+std::string pairs_summary(const ftk::TwoFailureResult& t) {
+  std::string s = "ftk_analyze: two failures (" + std::to_string(t.pairs.size()) + " pairs, " +
+                  std::to_string(t.grid) + "x" + std::to_string(t.grid) + " grid, " +
+                  ftk::io::format_double(ftk::rad_to_deg(t.step)) + " deg): ";
+  if (t.status == ftk::TwoFailureStatus::not_redundant)
+    return s + "0 by definition (redundancy < 2)\n";
+  if (t.status == ftk::TwoFailureStatus::interrupted) return s + "interrupted\n";
+  s += "mean " + ftk::io::format_double(t.mean);
+  if (t.worst >= 0)
+    s += ", worst pair " + std::to_string(t.pairs[t.worst].i + 1) + "-" +
+         std::to_string(t.pairs[t.worst].j + 1) + " " + ftk::io::format_double(t.worst_fraction());
+  return s + " (" + ftk::to_string(t.status) + ", " + std::to_string(t.solves) + " IK solves)\n";
 }
 
 /// --to-dh: the table with theta from --q and the task from --task.
@@ -271,6 +393,10 @@ int run(const Cli& cli, const char* argv0) {
   ftk::app::Robot robot = cli.common.load(argv0, "ftk_analyze");
   ftk::app::check_output_path("--trace", cli.trace_path, robot.file);
   ftk::app::check_output_writable("--trace", cli.trace_path);
+  ftk::app::check_output_path("--trace-pairs", cli.trace_pairs_path, robot.file);
+  ftk::app::check_output_writable("--trace-pairs", cli.trace_pairs_path);
+  if (!cli.trace_pairs_path.empty() && cli.failures < 2)
+    throw ftk::app::UsageError("--trace-pairs needs --failures 2");
   const Eigen::VectorXd q = cli.configuration(robot.table);
   if (cli.to_dh) return print_dh(robot, q, cli);
   cli.common.describe_robot("ftk_analyze", robot);
@@ -290,12 +416,17 @@ int run(const Cli& cli, const char* argv0) {
   CsvRow row;
   add_kinematics(row, result);
   if (result.size) add_measure(row, result);
+  if (result.two_failures) add_pairs(row, result);
   if (result.size && !cli.trace_path.empty())
     ftk::app::write_output(cli.trace_path, format_trace(*result.size, result.dof));
+  if (result.two_failures && !cli.trace_pairs_path.empty())
+    ftk::app::write_output(cli.trace_pairs_path,
+                           format_pair_trace(*result.two_failures, result.dof));
   ftk::app::write_output("", ftk::app::format_rows(cli.format, {row}, true));
   if (!cli.quiet)
     std::cerr << ftk::app::analyze_summary("ftk_analyze", robot, result, cli.source(robot, result),
                                            cli.find_max_starts, cli.common.limits_on());
+  if (!cli.quiet && result.two_failures) std::cerr << pairs_summary(*result.two_failures);
   return ftk::app::finished_exit_code();
 }
 

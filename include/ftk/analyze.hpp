@@ -96,7 +96,7 @@ AnalyzeResult analyze(const DhTable& table, const AnalyzeOptions& options = {}) 
   return analyze<Defer>(table, table.configuration(), options);
 }
 
-/// The two-failure measure alone (docs/theory.md §3.7) of the location f(q), from q and
+/// The two-failure measure alone (docs/theory.md §6.2) of the location f(q), from q and
 /// options.pairs (the size measure does not run; options.stop applies).
 template <int Defer = 0>  // a template so that only a program calling it instantiates the shapes
 TwoFailureResult two_failures(const DhTable& table, const Eigen::VectorXd& q,

@@ -100,6 +100,38 @@ ftk_cli_test(analyze.help ARGS --help
   STDOUT "--dh FILE.*--q DEG,DEG.*--task TASK.*--format FORMAT.*Columns [^\n]*\n  dof  +-  +number of joints n\n.*\n  x_m, y_m, z_m  +m  +tool position[^\n]*\n.*\n  range_i_rad  +rad  +joint i's range[^\n]*\n.*\n  theta_i_deg  +deg  +the configuration measured\n.*Columns of --trace FILE[^\n]*\n.*\n  s_rad  +rad  .*Exit codes:.*2  usage error.*3  input error")
 ftk_cli_test(analyze.version ARGS --version STDOUT "^ftk_analyze ${PROJECT_VERSION}\n$")
 
+# --failures 2 (docs/theory.md §6.2): the pair columns come last, only when asked. The planar
+# 4-link arm of planar4_pairs.csv (r = 2) has pair_1_2 = 1 exactly (closed form in the file).
+set(_planar4 "${CMAKE_CURRENT_LIST_DIR}/data/planar4_pairs.csv")
+set(_pair_columns "pair_1_2,pair_1_3,pair_1_4,pair_2_3,pair_2_4,pair_3_4,pair_mean,pair_worst,pair_worst_pair,pair_step_deg,pair_status")
+ftk_cli_test(analyze.failures2_planar ARGS --dh "${_planar4}" --failures 2 --pair-step 10
+  STDOUT ",theta_4_deg,${_pair_columns}\n[^\n]*,60,120,1,"
+  STDERR "two failures \\(6 pairs, 36x36 grid, 10 deg\\): mean 0\\.[0-9]+, worst pair [1-4]-[1-4] "
+  VALUES pair_1_2=1 pair_status=complete pair_step_deg=10 "pair_mean>0" "pair_mean<1"
+    "pair_worst>0" "pair_worst<1" "pair_3_4>0")
+ftk_cli_test(analyze.failures2_threads ARGS --dh "${_planar4}" --failures 2 --pair-step 15 --threads 3
+  SAME_AS --dh "${_planar4}" --failures 2 --pair-step 15)
+# Without --failures 2 the row has no pair column.
+ftk_cli_test(analyze.failures1_no_pair_columns ARGS --dh "${_planar4}" --failures 1
+  STDOUT ",theta_4_deg\n[^\n]*,60,120\n$")
+# Redundancy 1 (the 4-joint baseline, position task): 0 by definition, said on stderr.
+ftk_cli_test(analyze.failures2_not_redundant ARGS --dh "${_baselines}/4dof.csv" --failures 2
+  STDOUT ",theta_4_deg,${_pair_columns}\n"
+  STDERR "redundancy 1 < 2: two locked joints leave fewer joints than the task needs, so every pair_i_j is 0 by definition"
+  VALUES pair_1_2=0 pair_3_4=0 pair_mean=0 pair_worst=0 pair_worst_pair= pair_status=not_redundant)
+# --trace-pairs: every cell of every pair, 6 x 36 x 36 rows; joints 1-2 locked at (-180, -180)
+# reach (the pair's fraction is 1).
+ftk_cli_test(analyze.trace_pairs ARGS --dh "${_planar4}" --failures 2 --pair-step 10
+  --trace-pairs pairs.csv --quiet
+  FILE pairs.csv
+  FILE_MATCHES "^i,j,phi_i_deg,phi_j_deg,reachable,theta_1_deg,theta_2_deg,theta_3_deg,theta_4_deg\n1,2,-180,-180,1,-180,-180,[-0-9.e]+,[-0-9.e]+\n1,2,-180,-170,1,.*\n3,4,170,170,[01],[^\n]*\n$")
+ftk_cli_test(analyze.trace_pairs_needs_failures RC 2 ARGS --dh "${_planar4}" --trace-pairs pairs.csv
+  STDOUT "^$" STDERR "^ftk_analyze: --trace-pairs needs --failures 2\n" ABSENT pairs.csv)
+ftk_cli_test(analyze.failures_bad RC 2 ARGS --dh "${_planar4}" --failures 3
+  STDOUT "^$" STDERR "^ftk_analyze: --failures: ")
+ftk_cli_test(analyze.pair_step_bad RC 2 ARGS --dh "${_planar4}" --failures 2 --pair-step 0.1
+  STDOUT "^$" STDERR "^ftk_analyze: --pair-step: ")
+
 ftk_cli_test(analyze.pa10 ARGS --dh "${_baselines}/pa10.csv"
   HEADER "${_pose_header}" VALUES ${_pa10_table_values})
 # Every number has round-trip precision: 17 significant digits where needed.
@@ -505,6 +537,14 @@ if(FTK_PYTHON3)
   ftk_cli_test(analyze.format_table EXE "${FTK_PYTHON3}"
     ARGS "${_check_format}" table $<TARGET_FILE:ftk_analyze> --dh "${_baselines}/4dof.csv"
     STDOUT "^table: 1 row\\(s\\) of 28 columns agree with the CSV\n$")
+  ftk_cli_test(analyze.format_json_pairs EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" json $<TARGET_FILE:ftk_analyze> --dh "${_planar4}" --failures 2
+      --pair-step 15 --quiet
+    STDOUT "^json: 1 row\\(s\\) of 40 columns agree with the CSV\n$")
+  ftk_cli_test(analyze.format_table_pairs EXE "${FTK_PYTHON3}"
+    ARGS "${_check_format}" table $<TARGET_FILE:ftk_analyze> --dh "${_planar4}" --failures 2
+      --pair-step 15 --quiet
+    STDOUT "^table: 1 row\\(s\\) of 40 columns agree with the CSV\n$")
   # Redundancy 1 with a budget of 3 evaluations: no eq. 7 figure and no locked-joint check, so
   # size_eq7_rad and size_locked_rad are null (design.empty_cells: empty in the CSV).
   ftk_cli_test(design.format_json EXE "${FTK_PYTHON3}"

@@ -1,4 +1,4 @@
-// Two-failure measure (docs/theory.md §3.7) against a closed form on planar 4-joint arms (task
+// Two-failure measure (docs/theory.md §6.2) against a closed form on planar 4-joint arms (task
 // planar, r = 2), and its determinism across threads, r < 2, budgets, the stop flag and limits.
 //
 // Closed form. Standard DH with every α = 0 and d = 0: frame k is reached by the planar
@@ -139,12 +139,12 @@ TEST(TwoFailures, RandomPlanarArmsMatchTheClosedForm) {
     Eigen::VectorXd q0(4);
     for (int k = 0; k < 4; ++k) q0[k] = rng.uniform(-kPi, kPi);
     const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-    const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(10));
+    const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
     SCOPED_TRACE("arm " + std::to_string(c));
     ASSERT_EQ(r.status, TwoFailureStatus::complete);
     EXPECT_EQ(r.redundancy, 2);
-    EXPECT_EQ(r.grid, 36);
-    EXPECT_GT(expect_closed_form(arm, r, x), 6 * 36 * 36 * 9 / 10);
+    EXPECT_EQ(r.grid, 30);
+    EXPECT_GT(expect_closed_form(arm, r, x), 6 * 30 * 30 * 9 / 10);
     ASSERT_GE(r.worst, 0);
     for (const PairArea& p : r.pairs) EXPECT_LE(r.pairs[r.worst].fraction, p.fraction);
   }
@@ -157,7 +157,7 @@ TEST(TwoFailures, TargetNearTheEdgeOfTheWorkspace) {
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.2, 0.25, -0.3, 0.2).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(10));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
   expect_closed_form(arm, r, x);
   EXPECT_LT(r.mean, 0.25);
@@ -173,7 +173,7 @@ TEST(TwoFailures, AFullySurvivablePairHasFractionOne) {
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0, 0, kPi / 3, 2 * kPi / 3).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
   ASSERT_NEAR(std::abs(x), std::sqrt(0.09 + 0.75), 1e-12);
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(10));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
   expect_closed_form(arm, r, x);
   EXPECT_EQ(r.pairs[0].i, 0);
@@ -185,7 +185,7 @@ TEST(TwoFailures, AFullySurvivablePairHasFractionOne) {
 TEST(TwoFailures, UnreachableTargetHasNoSeedAndFractionZero) {
   const PlanarArm arm{{0.5, 0.5, 0.5, 0.5}, {0, 0, 0, 0}};
   const Model<> model(arm.table());
-  TwoFailureOptions o = grid_options(10);
+  TwoFailureOptions o = grid_options(12);
   o.seed_search = 8;
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(4);
   const TwoFailureResult r =
@@ -223,7 +223,7 @@ TEST(TwoFailures, RedundancyOneIsZeroByDefinition) {
   const PlanarArm arm{{0.5, 0.4, 0.3}, {0, 0, 0}};
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(3) << 0.3, 0.5, 0.7).finished();
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(10));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
   EXPECT_EQ(r.status, TwoFailureStatus::not_redundant);
   EXPECT_EQ(r.redundancy, 1);
   EXPECT_TRUE(r.pairs.empty());
@@ -236,7 +236,7 @@ TEST(TwoFailures, BudgetTimeLimitAndStopCutItShort) {
   const PlanarArm arm{{0.6, 0.5, 0.4, 0.45}, {0.1, 0.5, -0.3, 0.2}};
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.3, 1.1, -0.4, 0.8).finished();
-  TwoFailureOptions o = grid_options(10);
+  TwoFailureOptions o = grid_options(12);
   const TwoFailureResult full = two_failure_measure<Task::planar>(model, q0, o);
   ASSERT_EQ(full.status, TwoFailureStatus::complete);
 
@@ -271,7 +271,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
   const Model<> model(table);
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.3, 1.1, -0.4, 0.8).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-  TwoFailureOptions o = grid_options(10);
+  TwoFailureOptions o = grid_options(12);
   o.limits = true;
   const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, o);
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
@@ -279,7 +279,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
   for (int p = 0; p < 3; ++p) {  // (1,2), (1,3), (1,4)
     const PairArea& a = r.pairs[p];
     ASSERT_EQ(a.i, 0);
-    EXPECT_EQ(a.cells, 19L * K);  // -90°, -80°, …, 90°
+    EXPECT_EQ(a.cells, 15L * K);  // -84°, -72°, …, 84° (±90° are no grid angles)
     long reachable = 0;
     for (int u = 0; u < K; ++u)
       for (int b = 0; b < K; ++b) {
@@ -296,7 +296,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
           EXPECT_EQ(found, m > 0) << u << "," << b;
         }
       }
-    EXPECT_DOUBLE_EQ(a.fraction, static_cast<double>(reachable) / (19.0 * K));
+    EXPECT_DOUBLE_EQ(a.fraction, static_cast<double>(reachable) / (15.0 * K));
   }
 }
 

@@ -1,4 +1,4 @@
-// The two-failure measure of a task location (docs/theory.md §3.7). Joints i and j locked at
+// The two-failure measure of a task location (docs/theory.md §6.2). Joints i and j locked at
 // (φ_i, φ_j) leave the location reachable iff some configuration on its self-motion manifolds
 // has θ_i = φ_i and θ_j = φ_j; A_ij ⊂ T² is that set, and its area fraction |A_ij| / 4π² is 1
 // when every pair of locked angles is survivable. The two-failure size is the mean fraction
@@ -43,7 +43,7 @@
 
 namespace ftk {
 
-/// The two-failure measure of location x_d (docs/theory.md §3.7) from known configurations
+/// The two-failure measure of location x_d (docs/theory.md §6.2) from known configurations
 /// `seeds` on its manifolds (each is polished by IK and dropped if it does not reach x_d; more
 /// than options.max_given_seeds are thinned evenly).
 template <Task T, int N>

@@ -1,4 +1,4 @@
-// A_ij of one pair of joints (docs/theory.md §3.7): the K × K grid of locked angles
+// A_ij of one pair of joints (docs/theory.md §6.2): the K × K grid of locked angles
 // (φ_i, φ_j) = (−π + aΔ, −π + bΔ) flooded by continuation. A cell is reachable when IK with
 // both joints held there (locked/locked_ik.hpp) reaches x_d to the IK tolerance, inside the
 // joint limits when they apply; its solution then starts the IK at its four neighbours
