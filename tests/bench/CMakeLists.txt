@@ -51,9 +51,3 @@ endif()
 add_executable(structured_campaign structured_campaign.cpp)
 target_include_directories(structured_campaign PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(structured_campaign PRIVATE ftk::ftk ftk_warnings)
-
-# The two-failure benchmark runs through the run-time facade: with ftk::precompiled (built for
-# the tools anyway) it compiles no measure of its own.
-if(TARGET two_failures_bench AND TARGET ftk::precompiled)
-  target_link_libraries(two_failures_bench PRIVATE ftk::precompiled)
-endif()

@@ -1,26 +1,29 @@
 // The two-failure measure (docs/theory.md §6.2) of the 8-joint baseline (data/baselines/8dof.csv,
 // task pose, r = 2: 28 pairs) at its table configuration, on grids of 5° (72 × 72 cells a pair)
-// and 2° (180 × 180), one thread, default options otherwise. It runs through the run-time facade
-// ftk::two_failures, which ftk::precompiled compiles once, so this file instantiates no measure.
-// Counters: mean and worst pair fraction, IK solves, seeds.
+// and 2° (180 × 180), one thread, default options otherwise. Only the pair measure of the one
+// shape (pose, 8) is instantiated here, not the size measure. Counters: mean and worst pair
+// fraction, IK solves, seeds, complete (1: no budget was hit).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
-#include "ftk/analyze.hpp"
 #include "ftk/io/dh_csv.hpp"
+#include "ftk/kinematics/model.hpp"
 #include "ftk/math.hpp"
+#include "ftk/measure/two_failures.hpp"
 
 namespace ftk_test {
 
 void two_failures_8dof(benchmark::State& state) {
   const ftk::DhTable table =
       ftk::io::read_dh_csv(std::string(FTK_DATA_DIR) + "/baselines/8dof.csv");
-  ftk::AnalyzeOptions options;
-  options.pairs.step = ftk::deg_to_rad(static_cast<double>(state.range(0)));
+  const ftk::Model<8> model(table);
+  const Eigen::Matrix<double, 8, 1> q0 = table.configuration();
+  ftk::TwoFailureOptions options;
+  options.step = ftk::deg_to_rad(static_cast<double>(state.range(0)));
   ftk::TwoFailureResult r;
   for (auto _ : state) {
-    r = ftk::two_failures(table, table.configuration(), options);
+    r = ftk::two_failure_measure<ftk::Task::pose, 8>(model, q0, options);
     benchmark::DoNotOptimize(r.mean);
   }
   state.counters["pair_mean"] = r.mean;

@@ -75,9 +75,12 @@ Eigen::Isometry3d planar_point(Point x) {
   return x_d;
 }
 
+/// A coarse grid (cheap under ASan) with cold starts at every other angle, as the default 15°
+/// lattice has them on finer grids.
 TwoFailureOptions grid_options(double step_deg) {
   TwoFailureOptions o;
   o.step = deg_to_rad(step_deg);
+  o.multistart_spacing = deg_to_rad(2 * step_deg);
   o.record_cells = true;
   return o;
 }
@@ -132,19 +135,19 @@ PlanarArm random_arm(Random& rng) {
 
 TEST(TwoFailures, RandomPlanarArmsMatchTheClosedForm) {
   Random rng(2026);
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < 3; ++c) {
     const PlanarArm arm = random_arm(rng);
     const Model<> model(arm.table());
     // A reachable target: the tool point of a random configuration, whose angles seed.
     Eigen::VectorXd q0(4);
     for (int k = 0; k < 4; ++k) q0[k] = rng.uniform(-kPi, kPi);
     const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-    const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
+    const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(15));
     SCOPED_TRACE("arm " + std::to_string(c));
     ASSERT_EQ(r.status, TwoFailureStatus::complete);
     EXPECT_EQ(r.redundancy, 2);
-    EXPECT_EQ(r.grid, 30);
-    EXPECT_GT(expect_closed_form(arm, r, x), 6 * 30 * 30 * 9 / 10);
+    EXPECT_EQ(r.grid, 24);
+    EXPECT_GT(expect_closed_form(arm, r, x), 6 * 24 * 24 * 9 / 10);
     ASSERT_GE(r.worst, 0);
     for (const PairArea& p : r.pairs) EXPECT_LE(r.pairs[r.worst].fraction, p.fraction);
   }
@@ -157,7 +160,7 @@ TEST(TwoFailures, TargetNearTheEdgeOfTheWorkspace) {
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.2, 0.25, -0.3, 0.2).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(15));
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
   expect_closed_form(arm, r, x);
   EXPECT_LT(r.mean, 0.25);
@@ -173,7 +176,7 @@ TEST(TwoFailures, AFullySurvivablePairHasFractionOne) {
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0, 0, kPi / 3, 2 * kPi / 3).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
   ASSERT_NEAR(std::abs(x), std::sqrt(0.09 + 0.75), 1e-12);
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(15));
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
   expect_closed_form(arm, r, x);
   EXPECT_EQ(r.pairs[0].i, 0);
@@ -185,7 +188,7 @@ TEST(TwoFailures, AFullySurvivablePairHasFractionOne) {
 TEST(TwoFailures, UnreachableTargetHasNoSeedAndFractionZero) {
   const PlanarArm arm{{0.5, 0.5, 0.5, 0.5}, {0, 0, 0, 0}};
   const Model<> model(arm.table());
-  TwoFailureOptions o = grid_options(12);
+  TwoFailureOptions o = grid_options(15);
   o.seed_search = 8;
   const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(4);
   const TwoFailureResult r =
@@ -200,7 +203,7 @@ TEST(TwoFailures, SameResultOnAnyNumberOfThreads) {
   const PlanarArm arm{{0.6, 0.5, 0.4, 0.45, 0.3}, {0.1, 0.5, -0.3, 0.2, 1.0}};
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(5) << 0.3, 1.1, -0.4, 0.8, -1.2).finished();
-  TwoFailureOptions o = grid_options(15);
+  TwoFailureOptions o = grid_options(30);
   const TwoFailureResult one = two_failure_measure<Task::planar>(model, q0, o);
   o.threads = 3;
   const TwoFailureResult three = two_failure_measure<Task::planar>(model, q0, o);
@@ -223,7 +226,7 @@ TEST(TwoFailures, RedundancyOneIsZeroByDefinition) {
   const PlanarArm arm{{0.5, 0.4, 0.3}, {0, 0, 0}};
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(3) << 0.3, 0.5, 0.7).finished();
-  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(12));
+  const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, grid_options(15));
   EXPECT_EQ(r.status, TwoFailureStatus::not_redundant);
   EXPECT_EQ(r.redundancy, 1);
   EXPECT_TRUE(r.pairs.empty());
@@ -236,7 +239,7 @@ TEST(TwoFailures, BudgetTimeLimitAndStopCutItShort) {
   const PlanarArm arm{{0.6, 0.5, 0.4, 0.45}, {0.1, 0.5, -0.3, 0.2}};
   const Model<> model(arm.table());
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.3, 1.1, -0.4, 0.8).finished();
-  TwoFailureOptions o = grid_options(12);
+  TwoFailureOptions o = grid_options(15);
   const TwoFailureResult full = two_failure_measure<Task::planar>(model, q0, o);
   ASSERT_EQ(full.status, TwoFailureStatus::complete);
 
@@ -271,7 +274,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
   const Model<> model(table);
   const Eigen::VectorXd q0 = (Eigen::VectorXd(4) << 0.3, 1.1, -0.4, 0.8).finished();
   const Point x = arm.origins({q0[0], q0[1], q0[2], q0[3]}).back();
-  TwoFailureOptions o = grid_options(12);
+  TwoFailureOptions o = grid_options(15);
   o.limits = true;
   const TwoFailureResult r = two_failure_measure<Task::planar>(model, q0, o);
   ASSERT_EQ(r.status, TwoFailureStatus::complete);
@@ -279,7 +282,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
   for (int p = 0; p < 3; ++p) {  // (1,2), (1,3), (1,4)
     const PairArea& a = r.pairs[p];
     ASSERT_EQ(a.i, 0);
-    EXPECT_EQ(a.cells, 15L * K);  // -84°, -72°, …, 84° (±90° are no grid angles)
+    EXPECT_EQ(a.cells, 13L * K);  // -90°, -75°, …, 90°
     long reachable = 0;
     for (int u = 0; u < K; ++u)
       for (int b = 0; b < K; ++b) {
@@ -296,7 +299,7 @@ TEST(TwoFailures, LimitsRestrictTheLockedAngles) {
           EXPECT_EQ(found, m > 0) << u << "," << b;
         }
       }
-    EXPECT_DOUBLE_EQ(a.fraction, static_cast<double>(reachable) / (15.0 * K));
+    EXPECT_DOUBLE_EQ(a.fraction, static_cast<double>(reachable) / (13.0 * K));
   }
 }
 

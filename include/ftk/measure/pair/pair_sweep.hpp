@@ -3,8 +3,9 @@
 // both joints held there (locked/locked_ik.hpp) reaches x_d to the IK tolerance, inside the
 // joint limits when they apply; its solution then starts the IK at its four neighbours
 // (indices wrap around the torus). The flood starts from every seed (moved to the cell nearest
-// its θ_i, θ_j); where it stops, every cell not reached gets a seeded multi-start (the seeds
-// nearest in (θ_i, θ_j), then random configurations), and any success floods again. A cell
+// its θ_i, θ_j); where it stops, every cell of a coarser sub-lattice (multistart_spacing) not
+// reached gets a seeded multi-start (the seeds nearest in (θ_i, θ_j), then random
+// configurations), and any success floods again. A cell
 // not found reachable is counted unreachable, so the fraction is a lower bound of the grid's
 // (exact up to cells where the reduced arm reaches x_d only at a singular configuration).
 #pragma once
@@ -110,11 +111,14 @@ class PairSweep {
       try_cell(c, q, false);
       flood();
     }
-    for (std::size_t c = 0; c < cells && !ik_.aborted(); ++c) {
-      if (reach_[c] != kUnknown) continue;
-      if (!multistart(static_cast<int>(c))) reach_[c] = kFailed;
-      flood();
-    }
+    const int s = lattice_stride();
+    for (int a = 0; a < K_ && !ik_.aborted(); a += s)
+      for (int b = 0; b < K_ && !ik_.aborted(); b += s) {
+        const int c = index(a, b);
+        if (reach_[c] != kUnknown) continue;
+        if (!multistart(c)) reach_[c] = kFailed;
+        flood();
+      }
     for (std::size_t c = 0; c < cells; ++c) {
       if (reach_[c] == kOutside) continue;
       ++area.cells;
@@ -140,6 +144,11 @@ class PairSweep {
   enum : unsigned char { kUnknown, kReachable, kFailed, kOutside };
 
   double phi(int a) const { return -kPi + delta_ * a; }
+  /// Every s-th angle of each joint gets the cold starts (TwoFailureOptions::multistart_spacing).
+  int lattice_stride() const {
+    const double s = opt_.multistart_spacing / delta_;
+    return std::clamp(static_cast<int>(std::lround(std::isfinite(s) ? s : 1.0)), 1, K_);
+  }
   int wrap_index(int a) const { return ((a % K_) + K_) % K_; }
   int nearest(double x) const {
     return wrap_index(static_cast<int>(std::lround((wrap_angle(x) + kPi) / delta_)));

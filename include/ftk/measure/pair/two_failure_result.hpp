@@ -17,9 +17,14 @@ struct TwoFailureOptions {
   /// Grid step of the torus of locked angles [rad]: K = ⌈2π/step⌉ angles per joint (step clamped
   /// to [0.1°, 45°]), K² cells per pair.
   double step = deg_to_rad(5.0);
-  int multistart_seeds = 2;   ///< at a cell continuation did not reach: this many seeds (nearest
-                              ///< in the two locked angles first), moved there
-  int multistart = 2;         ///< then this many seeded random configurations
+  int multistart_seeds = 2;  ///< at a cell continuation did not reach: this many seeds (nearest
+                             ///< in the two locked angles first), moved there
+  int multistart = 2;        ///< then this many seeded random configurations
+  /// The cold starts (multistart_seeds + multistart) run only at the cells of a sub-lattice of
+  /// this spacing [rad] (every s-th angle of each joint, s = round(spacing / step) ≥ 1) that the
+  /// flood has not reached; a success floods the whole grid from there. A part of A_ij that holds
+  /// no seed's cell and no lattice cell is missed.
+  double multistart_spacing = deg_to_rad(15.0);
   int seed_search = 32;       ///< unlocked multi-start IK runs looking for more seeds (the other
                               ///< manifolds of x_d) before the pairs; 0: the given seeds only
   int max_given_seeds = 512;  ///< given seeds beyond this many are thinned (evenly, in order)
