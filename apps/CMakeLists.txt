@@ -27,6 +27,15 @@ foreach(app ftk_analyze ftk_design ftk_map)
   endif()
 endforeach()
 
+# ftk_merge joins the --shard outputs of ftk_design and ftk_map (apps/campaign.hpp); it measures
+# nothing, so it needs neither the precompiled shapes nor URDF.
+add_executable(ftk_merge ftk_merge.cpp)
+target_include_directories(ftk_merge PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ftk_merge PRIVATE ftk::ftk CLI11::CLI11 ftk_warnings)
+if(FTK_INSTALL)
+  install(TARGETS ftk_merge RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
+
 target_link_libraries(ftk_design PRIVATE Threads::Threads)
 target_link_libraries(ftk_map PRIVATE Threads::Threads)
 if(TARGET ftk::nlopt)

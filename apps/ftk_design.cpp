@@ -7,6 +7,7 @@
 // designs to rows and files.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -15,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "campaign.hpp"
 #include "cli.hpp"
 #include "ftk/design/run.hpp"
 #include "ftk/io/urdf_writer.hpp"
@@ -77,9 +79,12 @@ struct Cli {
   static constexpr const char* kUsageErrors =
       "bad option, no --dh or --urdf, bad --task, --free/--fix\n"
       "     that leave nothing to change, --restart beyond --restarts, --convention with\n"
-      "     --urdf, --limits with --no-limits, an output path that is the input file";
+      "     --urdf, --limits with --no-limits, an output path that is the input file,\n"
+      "     a bad --shard K/N (1 <= K <= N), --resume without --out or with --format other\n"
+      "     than csv, --shard/--resume with --restart or --out-dir";
   ftk::app::CommonOptions common;
-  std::string out_path, out_dir;
+  std::string out_path, out_dir, shard_text;
+  bool resume = false;
   int backend = -1;  ///< index into backend_choices(); -1: default_backend()
   std::vector<std::string> free{"a", "d", "alpha"}, fix;
   ftk::SizeMethod measure = ftk::SizeMethod::eq7;
@@ -155,6 +160,14 @@ struct Cli {
         ->default_str("csv");
     app.add_flag("--quiet", quiet,
                  "No progress lines and no summary on standard error (warnings stay)");
+    app.add_option("--shard", shard_text,
+                   "Run only shard K of N: the restarts i (from 0) with i mod N = K-1, every "
+                   "one kept (ftk_merge drops near-duplicates as a single run does); with --out "
+                   "the rows are written as they finish")
+        ->type_name("K/N");
+    app.add_flag("--resume", resume,
+                 "With --out FILE: keep the rows FILE holds (same '#' metadata and header "
+                 "required), run only the restarts it lacks and append them");
     app.footer(columns_footer);
   }
 
@@ -216,6 +229,44 @@ struct Cli {
     if (s.free_count() == 0)
       throw ftk::app::UsageError("--free/--fix leave no parameter to change");
     return s;
+  }
+
+  /// The '#' metadata of an --out CSV: the options that determine the rows.
+  std::vector<std::pair<std::string, std::string>> metadata(const ftk::DhTable& table) const {
+    const auto join = [](const std::vector<std::string>& items) {
+      std::string s;
+      for (const std::string& i : items) s += (s.empty() ? "" : ",") + i;
+      return s;
+    };
+    const auto number = [](double x) { return ftk::io::format_double(x); };
+    static constexpr const char* kMeasure[] = {"union", "locked", "eq7"};
+    std::string robot =
+        common.urdf_path.empty() ? "dh " + common.dh_path : "urdf " + common.urdf_path;
+    if (!common.base_link.empty()) robot += " base " + common.base_link;
+    if (!common.tip_link.empty()) robot += " tip " + common.tip_link;
+    if (common.convention)
+      robot += std::string(" convention ") + ftk::to_string(*common.convention);
+    return {{"robot", robot},
+            {"dof", std::to_string(table.dof())},
+            {"task", ftk::to_string(ftk::detail::resolve_task(table, common.task))},
+            {"seed", std::to_string(common.seed)},
+            {"limits", common.limits_on() ? "on" : "off"},
+            {"restarts", std::to_string(restarts)},
+            {"restart", std::to_string(restart)},
+            {"backend", backend_name(redundancy(table, common.task))},
+            {"time_limit_s", number(time_limit)},
+            {"max_evaluations", std::to_string(max_evaluations)},
+            {"max_sweeps", std::to_string(max_sweeps)},
+            {"tolerance", number(tolerance)},
+            {"beta", number(beta)},
+            {"max_length_m", number(max_length)},
+            {"free", join(free)},
+            {"fix", join(fix)},
+            {"measure", kMeasure[measure == ftk::SizeMethod::standard ? 0
+                                 : measure == ftk::SizeMethod::locked ? 1
+                                                                      : 2]},
+            {"ik_starts", std::to_string(ik_starts)},
+            {"snap", number(snap)}};
   }
 
   ftk::design::RunOptions run_options(const ftk::DhTable& table,
@@ -328,6 +379,16 @@ void write_design_files(const std::string& dir,
 
 int run(const Cli& cli, const char* argv0) {
   const std::atomic<bool>& stop = ftk::app::install_stop_handler("ftk_design");
+  const ftk::app::Shard shard =
+      cli.shard_text.empty() ? ftk::app::Shard{} : ftk::app::parse_shard(cli.shard_text);
+  const bool campaign = shard.given || cli.resume;
+  if (cli.resume && cli.out_path.empty()) throw ftk::app::UsageError("--resume needs --out FILE");
+  if (cli.resume && cli.format != ftk::app::OutputFormat::csv)
+    throw ftk::app::UsageError("--resume appends CSV rows: not with --format json or table");
+  if (campaign && cli.restart > 0)
+    throw ftk::app::UsageError("--restart is one restart: not with --shard or --resume");
+  if (campaign && !cli.out_dir.empty())
+    throw ftk::app::UsageError("--out-dir is not written by --shard or --resume runs");
   ftk::app::Robot robot = cli.common.load(argv0, "ftk_design");
   ftk::app::check_output_path("--out", cli.out_path, robot.file);
   ftk::app::check_output_path("--out-dir", cli.out_dir, robot.file, true);
@@ -347,8 +408,42 @@ int run(const Cli& cli, const char* argv0) {
                  "not-redundant, exit code 6)\n";
   ftk::Progress progress;
   options.design.progress = &progress;
+  const std::string backend = cli.backend_name(Cli::redundancy(table, cli.common.task));
+  const bool csv_out = !cli.out_path.empty() && cli.format == ftk::app::OutputFormat::csv;
+  const std::string metadata = ftk::app::metadata_text("ftk_design", cli.metadata(table));
+  // --shard, --resume: the restarts of this shard that the --out file lacks, written as they end.
+  std::optional<ftk::app::CampaignWriter> writer;
+  std::exception_ptr write_error;
+  bool nothing_to_run = false;
+  if (campaign) {
+    const int restarts = cli.restarts;
+    if (csv_out)
+      writer.emplace(
+          cli.out_path, metadata,
+          ftk::app::header_of(design_row(ftk::design::BatchDesign(), table.dof(), backend, cli)),
+          cli.resume, [&](long d) { return d >= 1 && d <= restarts && shard.owns(d - 1); },
+          [](auto&) {});
+    std::vector<int>& indices = options.batch.indices;
+    for (int i = 0; i < restarts; ++i)
+      if (shard.owns(i) && !(writer && writer->has(i + 1))) indices.push_back(i);
+    options.batch.keep_duplicates = true;
+    nothing_to_run = indices.empty();
+    if (writer && !cli.quiet && cli.resume)
+      std::cerr << "ftk_design: --resume: " << writer->found() << " row(s) in " << cli.out_path
+                << ", " << indices.size() << " restart(s) to run\n";
+    if (writer)
+      options.batch.on_result = [&](const ftk::design::BatchDesign& d) {
+        if (d.result.status == ftk::design::DesignStatus::interrupted || write_error) return;
+        try {
+          writer->append(
+              {{d.restart + 1, ftk::app::line_of(design_row(d, table.dof(), backend, cli))}});
+        } catch (...) {
+          write_error = std::current_exception();
+        }
+      };
+  }
   std::vector<ftk::design::BatchDesign> designs;
-  {
+  if (!nothing_to_run) {
     const double optimum =
         ftk::JointLimits(ftk::Model<>(table), cli.common.limits_on()).optimum(table.dof());
     ftk::app::Heartbeat heartbeat(!cli.quiet, ftk::app::design_beat("ftk_design", progress, optimum,
@@ -356,12 +451,17 @@ int run(const Cli& cli, const char* argv0) {
     designs = ftk::design::run(table, options);
   }
 
+  if (write_error) std::rethrow_exception(write_error);
   std::vector<CsvRow> rows;
-  const std::string backend = cli.backend_name(Cli::redundancy(table, cli.common.task));
   for (const ftk::design::BatchDesign& design : designs)
-    rows.push_back(design_row(design, table.dof(), backend, cli));
+    if (!campaign || design.result.status != ftk::design::DesignStatus::interrupted)
+      rows.push_back(design_row(design, table.dof(), backend, cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
-  ftk::app::write_output(cli.out_path, ftk::app::format_rows(cli.format, rows, false));
+  if (writer)
+    writer->finish();
+  else
+    ftk::app::write_output(cli.out_path, (csv_out ? metadata : std::string()) +
+                                             ftk::app::format_rows(cli.format, rows, false));
   if (!cli.quiet)
     std::cerr << ftk::app::design_summary("ftk_design", robot,
                                           ftk::detail::resolve_task(table, cli.common.task),

@@ -9,14 +9,21 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
+#include <exception>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "campaign.hpp"
 #include "cli.hpp"
+#include "ftk/measure/joint_limits.hpp"
 #include "ftk/region/locations.hpp"
 #include "ftk/region/map.hpp"
+#include "map_rows.hpp"
 #include "progress.hpp"
 #include "summary.hpp"
 
@@ -70,13 +77,15 @@ struct Cli {
   static constexpr const char* kUsageErrors =
       "bad option, no --dh or --urdf, not exactly one of --grid, --locations,\n"
       "     --around, --sample, bad --grid, --q or --orientation, --convention with --urdf,\n"
-      "     an output path that is an input file";
+      "     an output path that is an input file, a bad --shard K/N (1 <= K <= N),\n"
+      "     --resume without --out or with --format other than csv";
   ftk::app::CommonOptions common;
   std::string q_degrees, orientation_degrees, grid_text, locations_path, out_path, summary_path;
   int around = 0, sample = 0;
   double radius = 0, angle_deg = 0, tolerance = 0.01;
   int ik_starts = 32, warm_starts = 8, threads = 1;
-  bool no_warm = false, quiet = false;
+  bool no_warm = false, quiet = false, resume = false;
+  std::string shard_text;
   ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
 
   void add_options(CLI::App& app) {
@@ -155,6 +164,13 @@ struct Cli {
         ->type_name("FORMAT")
         ->default_str("csv");
     app.add_flag("--quiet", quiet, "No progress lines and no summary on standard error");
+    app.add_option("--shard", shard_text,
+                   "Measure only shard K of N: the chunks c of 16 locations (indices 16c .. "
+                   "16c+15) with c mod N = K-1; with --out the rows are written as chunks end")
+        ->type_name("K/N");
+    app.add_flag("--resume", resume,
+                 "With --out FILE: keep the rows FILE holds (same '#' metadata and header "
+                 "required), measure only the chunks it lacks and append them");
     app.footer(columns_footer);
   }
 
@@ -172,6 +188,49 @@ struct Cli {
     o.size.manifolds.seed = o.size.locked.seed = o.size.eq7.seed = common.seed;
     o.stop = stop;
     return o;
+  }
+
+  /// The '#' metadata of an --out CSV: the options that determine the rows, and what ftk_merge
+  /// needs to recompute the summary (locations, chunk, the limit widths, a grid's cell).
+  std::vector<std::pair<std::string, std::string>> metadata(const ftk::DhTable& table,
+                                                            const Eigen::VectorXd& reference,
+                                                            const ftk::Region& region,
+                                                            const ftk::MapOptions& o) const {
+    const auto number = [](double x) { return ftk::io::format_double(x); };
+    std::string robot =
+        common.urdf_path.empty() ? "dh " + common.dh_path : "urdf " + common.urdf_path;
+    if (!common.base_link.empty()) robot += " base " + common.base_link;
+    if (!common.tip_link.empty()) robot += " tip " + common.tip_link;
+    if (common.convention)
+      robot += std::string(" convention ") + ftk::to_string(*common.convention);
+    std::string where = !grid_text.empty()        ? "grid " + grid_text
+                        : !locations_path.empty() ? "locations " + locations_path
+                        : sample > 0              ? "sample " + std::to_string(sample)
+                                     : "around " + std::to_string(around) + " radius " +
+                                           number(radius) + " angle_deg " + number(angle_deg);
+    std::string q, widths;
+    const ftk::JointLimits limits(ftk::Model<>(table), common.limits_on());
+    for (int i = 0; i < table.dof(); ++i) {
+      q += (i ? "," : "") + ftk::io::format_angle_deg(reference[i]);
+      widths += (i ? "," : "") + number(limits.width(i));
+    }
+    return {{"robot", robot},
+            {"dof", std::to_string(table.dof())},
+            {"task", ftk::to_string(ftk::detail::resolve_task(table, common.task))},
+            {"seed", std::to_string(common.seed)},
+            {"limits", common.limits_on() ? "on" : "off"},
+            {"q_deg", q},
+            {"region", where},
+            {"orientation_deg", orientation_degrees},
+            {"tolerance", number(tolerance)},
+            {"ik_starts", std::to_string(ik_starts)},
+            {"warm_starts", std::to_string(warm_starts)},
+            {"warm", no_warm ? "off" : "on"},
+            {"locations", std::to_string(region.size())},
+            {"chunk", std::to_string(o.chunk)},
+            {"limit_widths_rad", widths},
+            {"cell_measure", region.cell_measure ? number(*region.cell_measure) : ""},
+            {"cell_dimension", std::to_string(region.cell_dimension)}};
   }
 
   /// The region and how the summary names it.
@@ -248,31 +307,6 @@ CsvRow location_row(std::size_t index, const ftk::LocationResult& r, const ftk::
   return row;
 }
 
-/// The --summary row: the region's figures (RegionSummary); a share of nothing is empty.
-CsvRow summary_row(const ftk::MapResult& map, double tolerance) {
-  const ftk::RegionSummary& s = map.summary;
-  CsvRow row;
-  add(row, "locations", std::to_string(s.locations));
-  add(row, "measured", std::to_string(s.measured));
-  add(row, "reachable", std::to_string(s.reachable));
-  add(row, "reachability", s.reachability);
-  add(row, "fault_tolerant", std::to_string(s.fault_tolerant));
-  add(row, "fault_tolerant_fraction", s.fault_tolerant_fraction);
-  for (int i = 0; i < map.dof; ++i)
-    add(row, "joint_" + std::to_string(i + 1) + "_fraction",
-        s.joint_fractions.empty() ? std::nullopt : std::optional(s.joint_fractions[i]));
-  add(row, "mean_fraction", s.mean_fraction);
-  add(row, "worst_index", s.worst >= 0 ? std::to_string(s.worst) : "");
-  add(row, "worst_fraction",
-      s.worst >= 0 ? std::optional(map.locations[s.worst].fraction()) : std::nullopt);
-  add(row, "tolerance", tolerance);
-  static constexpr const char* kMeasure[] = {"", "fault_tolerant_length_m",
-                                             "fault_tolerant_area_m2", "fault_tolerant_volume_m3"};
-  if (s.fault_tolerant_measure && s.cell_dimension > 0)
-    add(row, kMeasure[s.cell_dimension], s.fault_tolerant_measure);
-  return row;
-}
-
 /// What a reader of the rows should know about how they were measured.
 void warn(const ftk::MapResult& map) {
   if (map.redundancy <= 0)
@@ -289,8 +323,96 @@ void warn(const ftk::MapResult& map) {
               << " location(s) (complete = 0); their sizes are lower bounds\n";
 }
 
+/// --shard, --resume: the map of this shard's chunks (ftk/region/map.hpp: a location's row
+/// depends only on its chunk), measured a few chunks at a time as regions of their own; with
+/// --out (CSV) each batch of whole chunks is appended to the file as it ends, and the chunks the
+/// file already holds whole (--resume) are not measured again. The result has the region's
+/// every location, measured = false where another shard's (or the file's) it is.
+ftk::MapResult map_shard(const ftk::DhTable& table, const ftk::Region& region,
+                         ftk::MapOptions options, const ftk::app::Shard& shard, bool csv_out,
+                         const std::string& metadata, const Cli& cli,
+                         std::optional<ftk::app::CampaignWriter>& writer) {
+  const std::size_t count = region.size();
+  const std::size_t chunk = static_cast<std::size_t>(std::max(1, options.chunk));
+  const std::size_t chunks = (count + chunk - 1) / chunk;
+  const auto end_of = [&](std::size_t c) { return std::min(count, (c + 1) * chunk); };
+  ftk::MapResult map;
+  map.task = ftk::detail::resolve_task(table, options.task);
+  map.dof = table.dof();
+  map.redundancy = map.dof - ftk::task_dim(map.task);
+  map.limits = options.size.limits;
+  map.optimal_size = ftk::JointLimits(ftk::Model<>(table), map.limits).optimum(map.dof);
+  map.locations.resize(count);
+  if (csv_out)
+    writer.emplace(
+        cli.out_path, metadata, ftk::app::header_of(location_row(0, ftk::LocationResult(), map)),
+        cli.resume,
+        [&](long i) {
+          return i >= 0 && static_cast<std::size_t>(i) < count && shard.owns(i / chunk);
+        },
+        [&](std::map<long, std::string>& rows) {  // a chunk counts only when written whole
+          for (auto it = rows.begin(); it != rows.end();) {
+            const std::size_t c = static_cast<std::size_t>(it->first) / chunk;
+            bool whole = true;
+            for (std::size_t i = c * chunk; i < end_of(c); ++i) whole = whole && rows.count(i);
+            it = whole ? std::next(it) : rows.erase(it);
+          }
+        });
+  std::vector<std::size_t> todo;
+  long ours = 0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    if (!shard.owns(static_cast<long>(c))) continue;
+    ours += static_cast<long>(end_of(c) - c * chunk);
+    if (!(writer && writer->has(static_cast<long>(c * chunk)))) todo.push_back(c);
+  }
+  if (writer && cli.resume && !cli.quiet)
+    std::cerr << "ftk_map: --resume: " << writer->found() << " row(s) in " << cli.out_path << ", "
+              << todo.size() << " chunk(s) of " << chunk << " locations to measure\n";
+  ftk::Progress* const watcher = options.progress;
+  options.progress = nullptr;
+  if (watcher != nullptr) watcher->total.store(ours);
+  if (writer && watcher != nullptr) watcher->done.store(static_cast<long>(writer->found()));
+  const std::size_t per_batch = static_cast<std::size_t>(std::max(1, 2 * options.threads));
+  for (std::size_t b = 0; b < todo.size() && !ftk::app::stop_requested(); b += per_batch) {
+    ftk::Region part;
+    std::vector<std::size_t> index;  // of part's locations in the region
+    for (std::size_t t = b; t < std::min(todo.size(), b + per_batch); ++t)
+      for (std::size_t i = todo[t] * chunk; i < end_of(todo[t]); ++i) {
+        index.push_back(i);
+        part.locations.push_back(region.locations[i]);
+        if (!region.configurations.empty()) part.configurations.push_back(region.configurations[i]);
+      }
+    ftk::MapResult m = ftk::map_region(table, part, options);
+    std::vector<std::pair<long, std::string>> lines;
+    for (std::size_t j = 0; j < index.size(); ++j) {
+      const std::size_t i = index[j];
+      const std::size_t c = i / chunk;
+      // A chunk cut short by a stop is left out whole: --resume measures it again from its start.
+      const std::size_t last = j + (end_of(c) - 1 - i);
+      if (!m.locations[last].measured) continue;
+      map.locations[i] = std::move(m.locations[j]);
+      if (watcher != nullptr) {
+        watcher->done.fetch_add(1);
+        if (map.locations[i].reachable) watcher->offer_best(map.locations[i].size.size);
+      }
+      if (writer)
+        lines.emplace_back(static_cast<long>(i),
+                           ftk::app::line_of(location_row(i, map.locations[i], map)));
+    }
+    if (writer) writer->append(lines);
+    if (m.interrupted) map.interrupted = true;
+  }
+  if (ftk::app::stop_requested()) map.interrupted = true;
+  for (std::size_t i = 0; i < count; ++i) map.locations[i].location = region.locations[i];
+  map.summary = ftk::summarize_region(map.locations, map.dof, region);
+  return map;
+}
+
 int run(const Cli& cli, const char* argv0) {
   const std::atomic<bool>& stop = ftk::app::install_stop_handler("ftk_map");
+  if (cli.resume && cli.out_path.empty()) throw ftk::app::UsageError("--resume needs --out FILE");
+  if (cli.resume && cli.format != ftk::app::OutputFormat::csv)
+    throw ftk::app::UsageError("--resume appends CSV rows: not with --format json or table");
   ftk::app::Robot robot = cli.common.load(argv0, "ftk_map");
   for (const char* option : {"--out", "--summary"}) {
     const std::string& path = std::string(option) == "--out" ? cli.out_path : cli.summary_path;
@@ -308,12 +430,22 @@ int run(const Cli& cli, const char* argv0) {
   ftk::Progress progress;
   ftk::MapOptions options = cli.options(reference, &stop);
   options.progress = &progress;
+  const ftk::app::Shard shard =
+      cli.shard_text.empty() ? ftk::app::Shard{} : ftk::app::parse_shard(cli.shard_text);
+  const bool campaign = shard.given || cli.resume;
+  const bool csv_out = !cli.out_path.empty() && cli.format == ftk::app::OutputFormat::csv;
+  const std::string metadata =
+      ftk::app::metadata_text("ftk_map", cli.metadata(table, reference, region, options));
   ftk::MapResult map;
+  std::optional<ftk::app::CampaignWriter> writer;
   {
     const double optimum =
         ftk::JointLimits(ftk::Model<>(table), cli.common.limits_on()).optimum(table.dof());
     ftk::app::Heartbeat heartbeat(!cli.quiet, ftk::app::map_beat("ftk_map", progress, optimum));
-    map = ftk::map_region(table, region, options);
+    if (!campaign)
+      map = ftk::map_region(table, region, options);
+    else
+      map = map_shard(table, region, options, shard, csv_out, metadata, cli, writer);
   }
   warn(map);
   std::vector<CsvRow> rows;
@@ -327,8 +459,11 @@ int run(const Cli& cli, const char* argv0) {
   if (!cli.summary_path.empty())
     ftk::app::write_output(
         cli.summary_path,
-        ftk::app::format_rows(cli.format, {summary_row(map, cli.tolerance)}, true));
-  ftk::app::write_output(cli.out_path, text);
+        ftk::app::format_rows(cli.format, {ftk::app::summary_row(map, cli.tolerance)}, true));
+  if (writer)
+    writer->finish();
+  else
+    ftk::app::write_output(cli.out_path, (csv_out ? metadata : std::string()) + text);
   if (!cli.quiet)
     std::cerr << ftk::app::map_summary("ftk_map", robot, map, description, cli.tolerance);
   return ftk::app::finished_exit_code();

@@ -47,7 +47,8 @@ def analyze_json(*args):
 
 
 def read_csv(text):
-    return list(csv.DictReader(io.StringIO(text)))
+    """The rows of a tool's CSV; an --out file's '#' metadata lines skipped."""
+    return list(csv.DictReader(line for line in io.StringIO(text) if not line.startswith("#")))
 
 
 @pytest.fixture(scope="session")

@@ -426,7 +426,8 @@ ftk_cli_test(design.threads EXE "${_design}"
   IGNORE time_s)
 # --out writes the CSV atomically; --max-evaluations is honoured.
 ftk_cli_test(design.out EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet --out designs.csv
-  FILE designs.csv FILE_MATCHES "^design,seed,backend,status,size_rad,")
+  FILE designs.csv
+  FILE_MATCHES "^# ftk_design [0-9][^\n]*\n(# [a-z_]+:[^\n]*\n)+design,seed,backend,status,size_rad,")
 ftk_cli_test(design.budget EXE "${_design}" ARGS --dh "${_baselines}/4dof.csv" --quiet
   --max-evaluations 3 VALUES status=budget "evaluations~1:3")
 ftk_cli_test(design.bad_backend EXE "${_design}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
@@ -453,7 +454,7 @@ foreach(_m locked union)
   ftk_cli_test(design.measure_${_m} EXE "${_design}" SETUP design_measure_${_m}
     ARGS --dh "${_baselines}/8dof.csv" --measure ${_m} --max-evaluations 3 --quiet
       --out designs.csv --out-dir out
-    FILE designs.csv FILE_MATCHES "^design,[^\n]*\n1,1,${_default_r2},budget,")
+    FILE designs.csv FILE_MATCHES "\ndesign,[^\n]*\n1,1,${_default_r2},budget,")
 endforeach()
 ftk_cli_test(analyze.design_measure_locked FIXTURE design_measure_locked
   WORKDIR "${_cli_work}/design.measure_locked" ARGS --dh out/design_1.csv
@@ -975,7 +976,7 @@ endif()
 # --out is written atomically: nothing where it cannot be written (checked before the work), and
 # never over an input.
 ftk_cli_test(map.out EXE "${_map}" ARGS --dh "${_baselines}/4dof.csv" --around 2 --radius 0.01
-  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^${_map_keys}\n0,[^\n]*\n1,[^\n]*\n$")
+  --quiet --out rows.csv STDOUT "^$" FILE rows.csv FILE_MATCHES "^# ftk_map [^\n]*\n(# [^\n]*\n)+${_map_keys}\n0,[^\n]*\n1,[^\n]*\n$")
 ftk_cli_test(map.out_unwritable EXE "${_map}" RC 4 TIMEOUT 0.5
   ARGS --dh "${_baselines}/4dof.csv" --sample 1000000 --out no/such/rows.csv
   STDOUT "^$" STDERR "^ftk_map: --out: no/such/rows\\.csv: error: cannot write there")
@@ -1037,3 +1038,50 @@ add_test(NAME cli.map.progress
     $<TARGET_FILE:ftk_map> --dh "${_baselines}/pa10.csv" --grid=-0.1:0.1:20,0.31:0.51:20,-0.5:-0.3:20
     --out rows.csv)
 set_tests_properties(cli.map.progress PROPERTIES TIMEOUT 120)
+
+# ---- sharded, resumable campaigns: --shard K/N, --resume, ftk_merge (issue 15) ------------------
+# Bad shard arithmetic is a usage error (exit 2) that says what K/N must be.
+foreach(_case "0/4;K must be from 1 to N" "5/4;K must be from 1 to N" "4;no '/'"
+    "a/3;'a' is not a whole number" "1/0;N must be from 1 to 1000000" "1/-2;'-2' is not a whole")
+  list(GET _case 0 _shard)
+  list(GET _case 1 _why)
+  string(MAKE_C_IDENTIFIER "${_shard}" _id)
+  foreach(_tool design map)
+    set(_where "--restarts;4")
+    if(_tool STREQUAL map)
+      set(_where "--sample;4")
+    endif()
+    ftk_cli_test(${_tool}.bad_shard_${_id} EXE "$<TARGET_FILE:ftk_${_tool}>" RC 2
+      ARGS --dh "${_baselines}/4dof.csv" ${_where} --shard=${_shard} --quiet
+      STDOUT "^$" STDERR "^ftk_${_tool}: --shard '${_shard}': ${_why}[^\n]*give K/N with 1 <= K <= N")
+  endforeach()
+endforeach()
+ftk_cli_test(design.resume_needs_out EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --resume --quiet STDERR "^ftk_design: --resume needs --out FILE\n")
+ftk_cli_test(map.resume_json EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --sample 2 --resume --out rows.json --format json --quiet
+  STDERR "^ftk_map: --resume appends CSV rows: not with --format json or table\n")
+ftk_cli_test(design.shard_with_restart EXE "${_design}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --restarts 4 --restart 2 --shard 1/2 --quiet
+  STDERR "^ftk_design: --restart is one restart: not with --shard or --resume\n")
+ftk_cli_test(merge.help EXE "$<TARGET_FILE:ftk_merge>" ARGS --help
+  STDOUT "OUT.*SHARD.*--summary.*Exit code 7.*missing or duplicated")
+ftk_cli_test(merge.not_ftk EXE "$<TARGET_FILE:ftk_merge>" RC 3
+  ARGS m.csv "${_baselines}/4dof.csv"
+  STDERR "^ftk_merge: [^\n]*4dof\\.csv:1: error: not a CSV of this version's ftk_design or ftk_map")
+if(FTK_PYTHON3)
+  foreach(_case shards_design shards_map kill_design kill_map merge_errors)
+    add_test(NAME cli.campaign.${_case}
+      COMMAND "${FTK_PYTHON3}" "${CMAKE_CURRENT_LIST_DIR}/campaign_test.py" ${_case}
+        "$<TARGET_FILE_DIR:ftk_design>" "${_baselines}" "${_cli_work}/campaign.${_case}")
+    set_tests_properties(cli.campaign.${_case} PROPERTIES TIMEOUT 120
+      FAIL_REGULAR_EXPRESSION "FAILED")
+  endforeach()
+endif()
+# A real single-node Slurm (Debian's slurm-wlm and munge) runs examples/slurm: 4-shard job arrays
+# of a design campaign and a map, and their dependent merges; the merged files must equal one
+# process's. Skipped (exit 77) only where Slurm is not installed or the test is not root.
+add_test(NAME cli.slurm.campaign
+  COMMAND bash "${PROJECT_SOURCE_DIR}/tests/slurm/run_slurm.sh" "$<TARGET_FILE_DIR:ftk_design>"
+    "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.slurm.campaign PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL ON)

@@ -115,6 +115,7 @@ endforeach()
 # The cell of column `col` in the first data row of CSV text.
 function(_csv_cell text col out_var)
   string(REPLACE "\n" ";" _rows "${text}")
+  list(FILTER _rows EXCLUDE REGEX "^#")  # an --out file's metadata lines
   list(GET _rows 0 _header)
   list(GET _rows 1 _row)
   string(REPLACE "," ";" _names "${_header}")
@@ -148,6 +149,7 @@ endforeach()
 function(_drop_columns text out_var)
   string(REPLACE "|" ";" _ignore "${IGNORE_COLUMNS}")
   string(REPLACE "\n" ";" _rows "${text}")
+  list(FILTER _rows EXCLUDE REGEX "^#")  # an --out file's metadata lines
   list(GET _rows 0 _header)
   string(REPLACE "," ";" _names "${_header}")
   set(_drop "")

@@ -47,7 +47,7 @@ echo "exit code $rc after $tenths tenths of a second"
 if [ "$rc_expected" = 5 ]; then
   [ -f "$out" ] || fail "no $out was written"
   [ "$(tail -c 1 "$out" | od -An -c | tr -d ' ')" = '\n' ] || fail "$out does not end a row"
-  awk -F, 'NR == 1 { n = NF; next } NF != n { bad = 1 } END { if (NR < 2 || bad) exit 1 }' "$out" ||
+  awk -F, '/^#/ { next } !n { n = NF; next } { ++rows } NF != n { bad = 1 } END { if (!rows || bad) exit 1 }' "$out" ||
     fail "$out is not a header and whole rows:$(cat "$out")"
   [ "$pattern" = - ] || grep -Eq "$pattern" "$out" || fail "no line of $out matches '$pattern':$(cat "$out")"
   cat "$out"

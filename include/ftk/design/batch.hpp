@@ -23,6 +23,12 @@
 
 namespace ftk::design {
 
+struct BatchDesign {
+  int restart = 0;
+  std::uint64_t seed = 0;
+  DesignResult result;
+};
+
 struct BatchOptions {
   int restarts = 1;
   /// Index of the first restart run: restarts first .. first + restarts - 1, each seeded and
@@ -31,15 +37,17 @@ struct BatchOptions {
   int first = 0;
   int threads = 1;
   double duplicate_tolerance = 1e-3;  ///< designs closer than this in every entry of p are one
+  /// When not empty: run exactly these restart indices (each as in a batch from 0) instead of
+  /// first .. first + restarts - 1 — a shard of a campaign, or the restarts a resumed run lacks.
+  std::vector<int> indices;
+  /// Keep near-duplicate designs (a shard keeps every restart; its merge drops them as a single
+  /// run does, in restart order).
+  bool keep_duplicates = false;
+  /// Called (under the lock, in order of completion) with each restart that ran to its end.
+  std::function<void(const BatchDesign&)> on_result;
   /// Called (under a lock) after each restart: restarts done, best size so far. For a watcher
   /// on another thread, DesignOptions::progress counts the same and the evaluations.
   std::function<void(int, double)> progress;
-};
-
-struct BatchDesign {
-  int restart = 0;
-  std::uint64_t seed = 0;
-  DesignResult result;
 };
 
 /// The seed of restart k.
@@ -65,7 +73,8 @@ inline bool same_design(const DhTable& x, const DhTable& y, double tol) {
 template <typename MakeBackend>
 std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions& options,
                                    const BatchOptions& batch, MakeBackend make_backend) {
-  const int restarts = std::max(0, batch.restarts);
+  const int restarts =
+      batch.indices.empty() ? std::max(0, batch.restarts) : static_cast<int>(batch.indices.size());
   std::vector<BatchDesign> out(restarts);
   std::vector<bool> ran(restarts, false);  // written under the lock
   std::atomic<int> next{0};
@@ -78,7 +87,7 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
   const auto worker = [&] {
     for (int i = next++; i < restarts; i = next++) {
       if (stop_requested(options.stop)) break;
-      const int k = first + i;
+      const int k = batch.indices.empty() ? first + i : batch.indices[i];
       DesignOptions o = options;
       o.seed = restart_seed(options.seed, k);
       DhTable start = baseline;
@@ -99,6 +108,7 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
         progress->offer_best(out[i].result.size);
         progress->done.fetch_add(1, std::memory_order_relaxed);
       }
+      if (batch.on_result) batch.on_result(out[i]);
       if (batch.progress) batch.progress(done, best);
     }
   };
@@ -115,8 +125,9 @@ std::vector<BatchDesign> run_batch(const DhTable& baseline, const DesignOptions&
     BatchDesign& d = out[i];
     bool dup = false;
     for (const BatchDesign& u : unique)
-      dup = dup || (u.result.status == d.result.status &&
-                    same_design(u.result.table, d.result.table, batch.duplicate_tolerance));
+      dup = dup || (!batch.keep_duplicates &&
+                    (u.result.status == d.result.status &&
+                     same_design(u.result.table, d.result.table, batch.duplicate_tolerance)));
     if (!dup) unique.push_back(std::move(d));
   }
   return unique;
