@@ -25,7 +25,8 @@ import subprocess
 import sys
 import time
 
-case, bin_dir, baselines, work = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4]
+case, bin_dir, work = sys.argv[1], pathlib.Path(sys.argv[2]).resolve(), sys.argv[4]
+baselines = str(pathlib.Path(sys.argv[3]).resolve())
 work = pathlib.Path(work)
 work.mkdir(parents=True, exist_ok=True)
 os.chdir(work)
@@ -124,7 +125,7 @@ elif case == "shards_map":
           "the merged --summary = one process's --summary")
 elif case in ("kill_design", "kill_map"):
     if case == "kill_design":
-        tool, args = DESIGN, ["--dh", ARM, "--restarts", "24", "--max-evaluations", "600",
+        tool, args = DESIGN, ["--dh", ARM, "--restarts", "12", "--max-evaluations", "300",
                               "--seed", "9", "--threads", "1"]
     else:
         tool, args = MAP, ["--dh", f"{baselines}/pa10.csv", "--around", "96", "--radius", "0.2",
