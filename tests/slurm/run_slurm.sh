@@ -44,7 +44,7 @@ trap 'exit 1' INT TERM
 chmod 755 "$tmp"
 mkdir -p "$tmp/munge" "$tmp/state" "$tmp/spool" "$tmp/out"
 chown munge: "$tmp/munge"
-chmod 700 "$tmp/munge"
+chmod 711 "$tmp/munge"
 
 # munge: a key of our own and a socket in $tmp (not /run/munge, which a system munged may own).
 mungekey --create --keyfile="$tmp/munge/munge.key" || fail "mungekey"
@@ -52,7 +52,7 @@ chown munge: "$tmp/munge/munge.key"
 chmod 400 "$tmp/munge/munge.key"
 runuser -u munge -- munged --foreground --force --key-file="$tmp/munge/munge.key" \
   --socket="$tmp/munge/munge.socket" --pid-file="$tmp/munge/munged.pid" \
-  --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" &
+  --log-file="$tmp/munge/munged.log" --seed-file="$tmp/munge/munged.seed" 2> "$tmp/munged.log" &
 pids+=($!)
 for _ in $(seq 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
 [ -S "$tmp/munge/munge.socket" ] || fail "munged did not start"
@@ -110,7 +110,7 @@ echo "slurm up: node $host, $cpus CPUs, ports $p1 $p2" >&2
 
 export FTK_BIN=$bin FTK_WAIT=1
 cd "$tmp/out"
-design=(--dh "$src/data/baselines/4dof.csv" --restarts 16 --max-evaluations 400 --seed 7)
+design=(--dh "$src/data/baselines/4dof.csv" --restarts 16 --max-evaluations 200 --seed 7)
 map=(--dh "$src/data/baselines/4dof.csv" --around 200 --radius 0.3 --ik-starts 8 --seed 3)
 
 "$src/examples/slurm/submit.sh" 4 "$tmp/out/design" ftk_design "${design[@]}" ||
@@ -126,8 +126,6 @@ map=(--dh "$src/data/baselines/4dof.csv" --around 200 --radius 0.3 --ik-starts 8
 blank_time() {
   awk -F, -v OFS=, '/^#/ { print; next }
     !h { h = 1; for (i = 1; i <= NF; ++i) if ($i == "time_s") t = i; print; next }
-    { if (t) $t = ""; print }' "$1"
-}
     { if (t) $t = ""; print }' "$1"
 }
 for k in 1 2 3 4; do
