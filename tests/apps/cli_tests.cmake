@@ -1065,10 +1065,10 @@ ftk_cli_test(design.shard_with_restart EXE "${_design}" RC 2
   ARGS --dh "${_baselines}/4dof.csv" --restarts 4 --restart 2 --shard 1/2 --quiet
   STDERR "^ftk_design: --restart is one restart: not with --shard or --resume\n")
 ftk_cli_test(merge.help EXE "$<TARGET_FILE:ftk_merge>" ARGS --help
-  STDOUT "OUT.*SHARD.*--summary.*Exit code 7.*missing or duplicated")
+  STDOUT "Exit code 7[^\n]*missing or duplicated.*OUT.*SHARD.*--summary")
 ftk_cli_test(merge.not_ftk EXE "$<TARGET_FILE:ftk_merge>" RC 3
   ARGS m.csv "${_baselines}/4dof.csv"
-  STDERR "^ftk_merge: [^\n]*4dof\\.csv:1: error: not a CSV of this version's ftk_design or ftk_map")
+  STDERR "^ftk_merge: [^\n]*4dof\\.csv:5:1: error: the first cell '-90' is not an index\n$")
 if(FTK_PYTHON3)
   foreach(_case shards_design shards_map kill_design kill_map merge_errors)
     add_test(NAME cli.campaign.${_case}
