@@ -86,7 +86,7 @@ struct Cli {
       "bad option, no --dh or --urdf, not exactly one of --grid, --locations,\n"
       "     --around, --sample, bad --grid, --q or --orientation, --convention with --urdf,\n"
       "     an output path that is an input file, a bad --shard K/N (1 <= K <= N),\n"
-      "     --resume without --out or with --format other than csv";
+      "     --resume without --out or with --format other than csv, --summary that is --out";
   ftk::app::CommonOptions common;
   std::string q_degrees, orientation_degrees, grid_text, locations_path, out_path, summary_path;
   int around = 0, sample = 0;
@@ -432,6 +432,10 @@ int run(const Cli& cli, const char* argv0) {
     ftk::app::check_output_path(option, path, cli.locations_path, false, "the locations file");
     ftk::app::check_output_writable(option, path);
   }
+  if (!cli.summary_path.empty() && !cli.out_path.empty() &&
+      ftk::app::same_file(cli.summary_path, cli.out_path))
+    throw ftk::app::UsageError("--summary: " + cli.summary_path + " is also --out " + cli.out_path +
+                               "; name two files");
   const ftk::DhTable& table = robot.table;
   const Eigen::VectorXd reference = cli.common.configuration(cli.q_degrees, table);
   const ftk::Task task = ftk::detail::resolve_task(table, cli.common.task);

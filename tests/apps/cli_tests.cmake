@@ -1084,6 +1084,9 @@ ftk_cli_test(map.out_is_input EXE "${_map}" RC 2 COPY "${_apps_data}/far_locatio
   STDERR "^ftk_map: --out: \\./far\\.csv is the locations file far\\.csv")
 
 # Usage errors (exit 2) and input errors (exit 3, file:line:column).
+ftk_cli_test(map.summary_is_out EXE "${_map}" RC 2
+  ARGS --dh "${_baselines}/4dof.csv" --sample 2 --out m.csv --summary ./m.csv
+  STDOUT "^$" STDERR "^ftk_map: --summary: \\./m\\.csv is also --out m\\.csv; name two files\n")
 ftk_cli_test(map.no_locations EXE "${_map}" RC 2 ARGS --dh "${_baselines}/4dof.csv"
   STDERR "^ftk_map: Exactly 1 option from \\[--grid,--locations,--around,--sample\\] is required\nRun with --help")
 ftk_cli_test(map.two_sources EXE "${_map}" RC 2
