@@ -354,6 +354,8 @@ ftk::MapResult map_shard(const ftk::DhTable& table, const ftk::Region& region,
   map.redundancy = map.dof - ftk::task_dim(map.task);
   map.limits = options.size.limits;
   map.optimal_size = ftk::JointLimits(ftk::Model<>(table), map.limits).optimum(map.dof);
+  // The rows carry the bound of the local figures before the summary is made.
+  map.summary = ftk::summarize_region({}, map.dof, ftk::Region(), map.dof - map.redundancy);
   map.locations.resize(count);
   if (csv_out)
     writer.emplace(
@@ -416,7 +418,7 @@ ftk::MapResult map_shard(const ftk::DhTable& table, const ftk::Region& region,
   }
   if (ftk::app::stop_requested()) map.interrupted = true;
   for (std::size_t i = 0; i < count; ++i) map.locations[i].location = region.locations[i];
-  map.summary = ftk::summarize_region(map.locations, map.dof, region);
+  map.summary = ftk::summarize_region(map.locations, map.dof, region, map.dof - map.redundancy);
   return map;
 }
 

@@ -167,7 +167,8 @@ ftk::MapResult summarize(const std::vector<Found>& rows, const Table& t, const C
   map.dof = dof;
   map.locations.resize(static_cast<std::size_t>(locations));
   const int reachable = t.column("reachable", file), size = t.column("size_rad", file),
-            optimal = t.column("optimal_size_rad", file), ft = t.column("fault_tolerant", file);
+            optimal = t.column("optimal_size_rad", file), ft = t.column("fault_tolerant", file),
+            rho = t.column("rel_manipulability", file);
   const double keep = 1 - tolerance;
   for (const Found& f : rows) {
     const std::vector<std::string> cells = split(f.row->text);
@@ -179,6 +180,8 @@ ftk::MapResult summarize(const std::vector<Found>& rows, const Table& t, const C
     if (!r.reachable) continue;
     r.size.size = number(cells.at(size), f, "size_rad");
     r.fault_tolerant = cells.at(ft) == "1";
+    if (!cells.at(rho).empty())
+      r.size.local.rel_manipulability = number(cells.at(rho), f, "rel_manipulability");
     r.joint_fault_tolerant.resize(dof);
     for (int j = 0; j < dof; ++j) {
       const std::string name = "range_" + std::to_string(j + 1) + "_rad";
@@ -189,7 +192,9 @@ ftk::MapResult summarize(const std::vector<Found>& rows, const Table& t, const C
   ftk::Region region;
   region.cell_measure = meta_number("cell_measure");
   region.cell_dimension = static_cast<int>(*metadata_long(file, "cell_dimension"));
-  map.summary = ftk::summarize_region(map.locations, dof, region);
+  const std::optional<ftk::Task> task = ftk::parse_task(file.value("task").value_or(""));
+  if (!task) throw ftk::ParseError(file.path, 0, 0, "no valid '# task:' line");
+  map.summary = ftk::summarize_region(map.locations, dof, region, ftk::task_dim(*task));
   return map;
 }
 

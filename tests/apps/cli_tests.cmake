@@ -105,18 +105,18 @@ ftk_cli_test(analyze.version ARGS --version STDOUT "^ftk_analyze ${PROJECT_VERSI
 set(_planar4 "${CMAKE_CURRENT_LIST_DIR}/data/planar4_pairs.csv")
 set(_pair_columns "pair_1_2,pair_1_3,pair_1_4,pair_2_3,pair_2_4,pair_3_4,pair_mean,pair_worst,pair_worst_pair,pair_step_deg,pair_status")
 ftk_cli_test(analyze.failures2_planar ARGS --dh "${_planar4}" --failures 2 --pair-step 10
-  STDOUT ",theta_4_deg,${_pair_columns}\n[^\n]*,60,120,1,"
+  STDOUT ",rel_manipulability_theta_4_deg,${_pair_columns}\n"
   STDERR "two failures \\(6 pairs, 36x36 grid, 10 deg\\): mean 0\\.[0-9]+, worst pair [1-4]-[1-4] "
-  VALUES pair_1_2=1 pair_status=complete pair_step_deg=10 "pair_mean>0" "pair_mean<1"
+  VALUES theta_3_deg=60 theta_4_deg=120 pair_1_2=1 pair_status=complete pair_step_deg=10 "pair_mean>0" "pair_mean<1"
     "pair_worst>0" "pair_worst<1" "pair_3_4>0")
 ftk_cli_test(analyze.failures2_threads ARGS --dh "${_planar4}" --failures 2 --pair-step 15 --threads 3
   SAME_AS --dh "${_planar4}" --failures 2 --pair-step 15)
 # Without --failures 2 the row has no pair column.
 ftk_cli_test(analyze.failures1_no_pair_columns ARGS --dh "${_planar4}" --failures 1
-  STDOUT ",theta_4_deg\n[^\n]*,60,120\n$")
+  STDOUT ",rel_manipulability_theta_4_deg\n[^\n]*\n$" VALUES theta_3_deg=60 theta_4_deg=120)
 # Redundancy 1 (the 4-joint baseline, position task): 0 by definition, said on stderr.
 ftk_cli_test(analyze.failures2_not_redundant ARGS --dh "${_baselines}/4dof.csv" --failures 2
-  STDOUT ",theta_4_deg,${_pair_columns}\n"
+  STDOUT ",rel_manipulability_theta_4_deg,${_pair_columns}\n"
   STDERR "redundancy 1 < 2: two locked joints leave fewer joints than the task needs, so every pair_i_j is 0 by definition"
   VALUES pair_1_2=0 pair_3_4=0 pair_mean=0 pair_worst=0 pair_worst_pair= pair_status=not_redundant)
 # --trace-pairs: every cell of every pair, 6 x 36 x 36 rows; joints 1-2 locked at (-180, -180)
@@ -1180,9 +1180,9 @@ if(FTK_HAVE_NLOPT)
   ftk_cli_test(design.region_nlopt EXE "${_design}" WORKDIR "${_region_work}"
     FIXTURE map_region_point TIMEOUT 600
     ARGS --dh point/design_1.csv --quiet --backend nlopt:neldermead --objective region ${_ball}
-      --max-evaluations 80 --out region_nlopt.csv
+      --max-evaluations 80
     VALUES objective=region
-    SAME_VALUES "region_nlopt.csv:region_mean_fraction>point_summary.csv:mean_fraction")
+    SAME_VALUES "region_mean_fraction>point_summary.csv:mean_fraction")
 endif()
 # The region's options: a region objective needs a region, and takes one.
 ftk_cli_test(design.region_missing EXE "${_design}" RC 2
@@ -1190,7 +1190,7 @@ ftk_cli_test(design.region_missing EXE "${_design}" RC 2
   STDOUT "^$" STDERR "^ftk_design: --objective region needs a region: --around K --radius R, --grid or --locations\n")
 ftk_cli_test(design.region_two EXE "${_design}" RC 2
   ARGS --dh "${_baselines}/4dof.csv" --objective region ${_ball} --grid 0:1:2,0:1:2,0:1:2
-  STDOUT "^$" STDERR "^ftk_design: [^\n]*Region")
+  STDOUT "^$" STDERR "^ftk_design: Requires at most 1 options be given from \\[--around,--grid,--locations\\]")
 ftk_cli_test(design.region_needs_radius EXE "${_design}" RC 2
   ARGS --dh "${_baselines}/4dof.csv" --around 3 STDOUT "^$" STDERR "^ftk_design: --around requires --radius")
 ftk_cli_test(design.region_bad_grid EXE "${_design}" RC 2

@@ -29,6 +29,7 @@
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
+#include "ftk/measure/local.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/progress.hpp"
 #include "ftk/region/locations.hpp"
@@ -113,9 +114,11 @@ struct MapResult {
   bool interrupted = false;  ///< options.stop left locations unmeasured
 };
 
-/// The figures of `locations` (results of map_locations) for a region with `dof` joints.
+/// The figures of `locations` (results of map_locations) for a region with `dof` joints;
+/// `task_dim` (m) gives the bound √(r/n) of the local figures (none for n < m).
 inline RegionSummary summarize_region(const std::vector<LocationResult>& locations, int dof,
-                                      const Region& region) {
+                                      const Region& region,
+                                      std::optional<int> task_dim = std::nullopt) {
   RegionSummary s;
   s.locations = static_cast<int>(locations.size());
   s.joint_fault_tolerant.assign(dof, 0);
@@ -150,6 +153,8 @@ inline RegionSummary summarize_region(const std::vector<LocationResult>& locatio
     s.rel_manipulability_mean = rho_sum / s.rel_manipulability_locations;
   if (region.cell_measure) s.fault_tolerant_measure = s.fault_tolerant * *region.cell_measure;
   s.cell_dimension = region.cell_dimension;
+  if (task_dim && dof >= *task_dim)
+    s.rel_manipulability_bound = rel_manipulability_bound(dof, *task_dim);
   return s;
 }
 

@@ -173,9 +173,7 @@ MapResult map_locations(const Model<N>& model, const Eigen::VectorXd& reference,
       out.interrupted = true;
     }
   for (std::size_t i = 0; i < count; ++i) out.locations[i].location = region.locations[i];
-  out.summary = summarize_region(out.locations, n, region);
-  if (out.redundancy >= 0)
-    out.summary.rel_manipulability_bound = rel_manipulability_bound(n, TaskTraits<T>::m);
+  out.summary = summarize_region(out.locations, n, region, TaskTraits<T>::m);
   return out;
 }
 
