@@ -21,6 +21,7 @@
 #include "ftk/analyze.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/version.hpp"
+#include "pair_rows.hpp"
 #include "progress.hpp"
 #include "summary.hpp"
 
@@ -325,30 +326,6 @@ void add_measure(CsvRow& row, const ftk::AnalyzeResult& r) {
   add_local(row, s.local, r.dof, s.interrupted);
 }
 
-/// The --failures 2 columns (docs/theory.md §5): pair_i_j per pair, their mean and the worst
-/// pair, the grid step and the status. Redundancy < 2: every figure 0 by definition. A measure
-/// a signal cut short has empty figures.
-void add_pairs(CsvRow& row, const ftk::AnalyzeResult& r) {
-  const ftk::TwoFailureResult& t = *r.two_failures;
-  const bool cut = t.status == ftk::TwoFailureStatus::interrupted;
-  const auto figure = [cut](double x) { return cut ? std::nullopt : std::optional(x); };
-  for (int i = 0; i < r.dof; ++i)
-    for (int j = i + 1; j < r.dof; ++j) {
-      std::optional<double> f = figure(0.0);  // not_redundant: 0 by definition
-      for (const ftk::PairArea& p : t.pairs)
-        if (p.i == i && p.j == j) f = figure(p.fraction);
-      add(row, "pair_" + std::to_string(i + 1) + "_" + std::to_string(j + 1), f);
-    }
-  add(row, "pair_mean", figure(t.mean));
-  add(row, "pair_worst", figure(t.worst_fraction()));
-  add(row, "pair_worst_pair",
-      t.worst >= 0 && !cut
-          ? std::to_string(t.pairs[t.worst].i + 1) + "-" + std::to_string(t.pairs[t.worst].j + 1)
-          : std::string());
-  add(row, "pair_step_deg", ftk::rad_to_deg(t.step));
-  add(row, "pair_status", ftk::to_string(t.status));
-}
-
 /// What a reader of the row should know about how it was measured.
 void warn(const ftk::AnalyzeResult& r) {
   if (!r.size) return;
@@ -368,40 +345,7 @@ void warn(const ftk::AnalyzeResult& r) {
                  "estimate)\n";
   if (!r.size->complete && !r.size->interrupted)
     std::cerr << "ftk_analyze: a budget cut the measure short; the size is a lower bound\n";
-  if (!r.two_failures) return;
-  switch (r.two_failures->status) {
-    case ftk::TwoFailureStatus::not_redundant:
-      std::cerr << "ftk_analyze: --failures 2: redundancy " << r.redundancy
-                << " < 2: two locked joints leave fewer joints than the task needs, so every "
-                   "pair_i_j is 0 by definition (not computed)\n";
-      break;
-    case ftk::TwoFailureStatus::budget:
-    case ftk::TwoFailureStatus::time_limit:
-      std::cerr << "ftk_analyze: --failures 2: a budget cut the pair measure short; the pair "
-                   "figures are lower bounds\n";
-      break;
-    case ftk::TwoFailureStatus::interrupted:
-      std::cerr << "ftk_analyze: interrupted: the pair measure stopped early; its figures are "
-                   "left empty\n";
-      break;
-    default:
-      break;
-  }
-}
-
-/// The summary line of --failures 2.
-std::string pairs_summary(const ftk::TwoFailureResult& t) {
-  std::string s = "ftk_analyze: two failures (" + std::to_string(t.pairs.size()) + " pairs, " +
-                  std::to_string(t.grid) + "x" + std::to_string(t.grid) + " grid, " +
-                  ftk::io::format_double(ftk::rad_to_deg(t.step)) + " deg): ";
-  if (t.status == ftk::TwoFailureStatus::not_redundant)
-    return s + "0 by definition (redundancy < 2)\n";
-  if (t.status == ftk::TwoFailureStatus::interrupted) return s + "interrupted\n";
-  s += "mean " + ftk::io::format_double(t.mean);
-  if (t.worst >= 0)
-    s += ", worst pair " + std::to_string(t.pairs[t.worst].i + 1) + "-" +
-         std::to_string(t.pairs[t.worst].j + 1) + " " + ftk::io::format_double(t.worst_fraction());
-  return s + " (" + ftk::to_string(t.status) + ", " + std::to_string(t.solves) + " IK solves)\n";
+  if (r.two_failures) ftk::app::warn_pairs("ftk_analyze", *r.two_failures);
 }
 
 /// --to-dh: the table with theta from --q and the task from --task.
@@ -443,7 +387,7 @@ int run(const Cli& cli, const char* argv0) {
   CsvRow row;
   add_kinematics(row, result);
   if (result.size) add_measure(row, result);
-  if (result.two_failures) add_pairs(row, result);
+  if (result.two_failures) ftk::app::add_pair_columns(row, &*result.two_failures, result.dof);
   if (result.size && !cli.trace_path.empty())
     ftk::app::write_output(cli.trace_path, format_trace(*result.size, result.dof));
   if (result.two_failures && !cli.trace_pairs_path.empty())
@@ -453,7 +397,8 @@ int run(const Cli& cli, const char* argv0) {
   if (!cli.quiet)
     std::cerr << ftk::app::analyze_summary("ftk_analyze", robot, result, cli.source(robot, result),
                                            cli.find_max_starts, cli.common.limits_on());
-  if (!cli.quiet && result.two_failures) std::cerr << pairs_summary(*result.two_failures);
+  if (!cli.quiet && result.two_failures)
+    std::cerr << ftk::app::pairs_summary("ftk_analyze: ", *result.two_failures);
   return ftk::app::finished_exit_code();
 }
 

@@ -22,52 +22,11 @@
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/random.hpp"
+#include "support/planar_arm.hpp"
 
 namespace ftk_test {
 
 using namespace ftk;  // the library's names unqualified
-using Point = std::complex<double>;
-
-struct PlanarArm {
-  std::vector<double> a, offset;
-
-  DhTable table() const {
-    DhTable t;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      DhRow r;
-      r.a = a[k];
-      r.offset = offset[k];
-      t.rows.push_back(r);
-    }
-    return t;
-  }
-
-  /// O_0 … O_n for the joint angles q (the planar transforms composed).
-  std::vector<Point> origins(const std::vector<double>& q) const {
-    std::vector<Point> o{Point(0, 0)};
-    double heading = 0;
-    for (std::size_t k = 0; k < a.size(); ++k) {
-      heading += q[k] + offset[k];
-      o.push_back(o.back() + std::polar(a[k], heading));
-    }
-    return o;
-  }
-
-  /// The closed-form margin of cell (φ_i, φ_j): ≥ 0 iff reachable (see the file comment).
-  double margin(int i, int j, double phi_i, double phi_j, Point x) const {
-    std::vector<double> q(a.size(), 0.0);
-    q[i] = phi_i;
-    q[j] = phi_j;
-    int free[2], f = 0;
-    for (int k = 0; k < static_cast<int>(a.size()); ++k)
-      if (k != i && k != j) free[f++] = k;
-    const std::vector<Point> o = origins(q);
-    const double l1 = std::abs(o[free[1]] - o[free[0]]);
-    const double l2 = std::abs(o.back() - o[free[1]]);
-    const double d = std::abs(x - o[free[0]]);
-    return std::min(d - std::abs(l1 - l2), l1 + l2 - d);
-  }
-};
 
 Eigen::Isometry3d planar_point(Point x) {
   Eigen::Isometry3d x_d = Eigen::Isometry3d::Identity();

@@ -64,18 +64,6 @@ Eigen::Matrix<double, N, 1> largest_singular_location(const Model<N>& model,
   return best_q;
 }
 
-/// The configurations the size measure visited (the traced samples, the locked-joint sweep's and
-/// eq. 7's solutions), after q: the two-failure measure's seeds.
-template <int N>
-std::vector<Eigen::Matrix<double, N, 1>> visited_configurations(
-    const Eigen::Matrix<double, N, 1>& q, const SizeResult& size) {
-  std::vector<Eigen::Matrix<double, N, 1>> seeds{q};
-  for (const TraceSample& t : size.traced.samples) seeds.emplace_back(t.theta);
-  for (const Visit& v : size.visited_locked.samples) seeds.emplace_back(v.theta);
-  for (const Visit& v : size.visited_eq7.samples) seeds.emplace_back(v.theta);
-  return seeds;
-}
-
 template <Task T, int N>
 TwoFailureResult two_failures_shape(const DhTable& table, const Eigen::VectorXd& q_in,
                                     const AnalyzeOptions& options) {
@@ -123,7 +111,7 @@ AnalyzeResult analyze_shape(const DhTable& table, const Eigen::VectorXd& q_in,
     pairs.stop = options.stop;
     pairs.limits = options.size.limits;
     result.two_failures = two_failure_measure<T, N>(
-        model, data.tool, visited_configurations<N>(q, *result.size), pairs);
+        model, data.tool, ftk::visited_configurations<N>(q, *result.size), pairs);
     result.interrupted =
         result.interrupted || result.two_failures->status == TwoFailureStatus::interrupted;
     if (!options.size.manifolds.trace.record_samples) {  // not asked for: drop them

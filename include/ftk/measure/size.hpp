@@ -234,4 +234,17 @@ SizeResult measure_size(const Model<N>& model, const Eigen::Matrix<double, N, 1>
   return report;
 }
 
+/// The configurations a size measure from q visited, after q: the traced samples and the
+/// locked-joint sweep's and eq. 7's solutions, when SizeOptions recorded them
+/// (manifolds.trace.record_samples). They seed the two-failure measure (two_failures.hpp).
+template <int N>
+std::vector<Eigen::Matrix<double, N, 1>> visited_configurations(
+    const Eigen::Matrix<double, N, 1>& q, const SizeResult& size) {
+  std::vector<Eigen::Matrix<double, N, 1>> seeds{q};
+  for (const TraceSample& t : size.traced.samples) seeds.emplace_back(t.theta);
+  for (const Visit& v : size.visited_locked.samples) seeds.emplace_back(v.theta);
+  for (const Visit& v : size.visited_eq7.samples) seeds.emplace_back(v.theta);
+  return seeds;
+}
+
 }  // namespace ftk
