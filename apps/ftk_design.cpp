@@ -22,6 +22,7 @@
 #include "ftk/io/urdf_writer.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/version.hpp"
+#include "pair_rows.hpp"
 #include "progress.hpp"
 #include "region_options.hpp"
 #include "summary.hpp"
@@ -55,12 +56,22 @@ const std::vector<ftk::app::ColumnDoc> kColumns = {
     {"a_i_m", "m", "DH length of joint i"},
     {"d_i_m", "m", "DH offset of joint i"},
     {"limits", "-", "on with --limits, or --urdf without --no-limits; else off"},
-    {"objective", "-", "with a region (--around, --grid, --locations): point, region, region-ft"},
+    {"objective", "-",
+     "with a region (--around, --grid, --locations) or --failures 2: point, region, region-ft, "
+     "two-failures"},
     {"objective_value", "-",
-     "what the design maximized: the size [rad] (r >= 2: the --measure figure) or the region's"},
+     "what the design maximized: the size [rad] (r >= 2: the --measure figure), the region's "
+     "figure, or the two-failure size on the --search-pair-step grid"},
     {"region_locations, region_reachable", "-", "the region's locations, reachable ones"},
     {"region_fault_tolerant_fraction", "-", "fault-tolerant share of the reachable locations"},
     {"region_mean_fraction", "-", "mean size / optimum over the reachable locations"},
+    {"pair_i_j", "-",
+     "--failures 2: share of (theta_i, theta_j) locked pairs still reaching, on the --pair-step "
+     "grid (i < j)"},
+    {"pair_mean", "-", "--failures 2: their mean, the design's two-failure size"},
+    {"pair_worst, pair_worst_pair", "-", "--failures 2: the smallest pair_i_j and its joints"},
+    {"pair_step_deg", "deg", "--failures 2: grid step of the locked angles (--pair-step)"},
+    {"pair_status", "-", "--failures 2: complete, budget, interrupted, no_solution"},
 };
 
 /// The columns of --history. The value is what the designer maximizes: the size (eq. 7's
@@ -75,7 +86,8 @@ const std::vector<ftk::app::ColumnDoc> kHistoryColumns = {
      "singularity reached"},
     {kHistoryBest, "rad", "the best objective of the restart after it; empty: none yet"},
     {"objective_value, best_objective_value", "-",
-     "instead of those two with --objective region or region-ft: the region's figure"},
+     "instead of those two with --objective region or region-ft, or --failures 2: the region's "
+     "figure, or the two-failure size on the --search-pair-step grid"},
 };
 
 /// The --help footer: the columns of the result and of --history.
@@ -125,7 +137,8 @@ struct Cli {
       "     --urdf, --limits with --no-limits, an output path that is the input file\n"
       "     (or --history that is --out), a region objective without a region, a bad\n"
       "     --grid or --orientation, a bad --shard K/N (1 <= K <= N), --resume without\n"
-      "     --out or with --format other than csv, --shard/--resume with --restart or --out-dir";
+      "     --out or with --format other than csv, --shard/--resume with --restart or --out-dir,\n"
+      "     --failures 2 with a region objective";
   ftk::app::CommonOptions common;
   std::string out_path, out_dir, history_path, shard_text;
   bool resume = false;
@@ -136,6 +149,8 @@ struct Cli {
   int restart = 0;  ///< --restart K: only restart K (1-based); 0 = all of --restarts
   long max_evaluations = 20000;
   double time_limit = 0, max_length = 2.0, tolerance = 1e-3, beta = 0.2, snap = 1e-9;
+  int failures = 1;
+  double pair_step_deg = 5.0, search_pair_step_deg = 15.0;
   bool quiet = false;
   ftk::app::OutputFormat format = ftk::app::OutputFormat::csv;
   ftk::app::DesignRegionOptions region;
@@ -192,6 +207,19 @@ struct Cli {
                           CLI::NonNegativeNumber);
     add_backend_option(app);
     region.add_options(app);
+    ftk::app::add_checked(app, "--failures", failures,
+                          "1: design for one locked joint (the source's objective, default); 2: "
+                          "maximize the two-failure size at the singular location (columns "
+                          "pair_*; redundancy >= 2)",
+                          CLI::Range(1, 2));
+    ftk::app::add_checked(app, "--pair-step", pair_step_deg,
+                          "--failures 2: grid step of the locked angles in the final design's "
+                          "measure, as ftk_analyze --failures 2 --pair-step [deg]",
+                          CLI::Range(0.25, 45.0));
+    ftk::app::add_checked(app, "--search-pair-step", search_pair_step_deg,
+                          "--failures 2: the grid step of every evaluation during the search "
+                          "[deg] (coarse: a measure costs (360/step)^2 IK solves per pair)",
+                          CLI::Range(0.25, 45.0));
     app.add_option("--out", out_path,
                    "Write the result here (atomically) instead of standard output")
         ->type_name("FILE");
@@ -324,7 +352,15 @@ struct Cli {
             {"grid", region.grid_text},
             {"locations", region.locations_path},
             {"orientation_deg", region.orientation_degrees},
-            {"region_tolerance", number(region.tolerance)}};
+            {"region_tolerance", number(region.tolerance)},
+            {"failures", std::to_string(failures)},
+            {"pair_step_deg", number(pair_step_deg)},
+            {"search_pair_step_deg", number(search_pair_step_deg)}};
+  }
+
+  /// What the designs maximize.
+  ftk::design::Objective objective() const {
+    return failures == 2 ? ftk::design::Objective::two_failures : region.objective;
   }
 
   ftk::design::RunOptions run_options(const ftk::DhTable& table,
@@ -346,6 +382,14 @@ struct Cli {
     o.measure.limits = common.limits_on();
     o.region = region.objective_for(table, ftk::detail::resolve_task(table, common.task),
                                     table.configuration(), common);
+    if (failures == 2 && region.objective != ftk::design::Objective::point)
+      throw ftk::app::UsageError(
+          "--failures 2 maximizes the two-failure size: not with --objective " +
+          std::string(ftk::design::to_string(region.objective)));
+    o.two_failures.on = failures == 2;
+    o.two_failures.search.step = ftk::deg_to_rad(search_pair_step_deg);
+    o.two_failures.search.seed = common.seed;
+    o.two_failures.final_step = ftk::deg_to_rad(pair_step_deg);
     o.stop = stop;
     o.record_history = !history_path.empty();
     if (restart > 0 && restarts_option->count() > 0 && restart > restarts)
@@ -399,15 +443,18 @@ CsvRow design_row(const ftk::design::BatchDesign& design, int n, const std::stri
     add(row, "d_" + j + "_m", length(dh(i).d));
   }
   add(row, "limits", cli.common.limits_on() ? "on" : "off");
+  if (cli.region.given() || cli.failures == 2) {
+    add(row, "objective", ftk::design::to_string(cli.objective()));
+    add(row, "objective_value", figure(r.objective));
+  }
   if (cli.region.given()) {
     const std::optional<ftk::RegionSummary>& s = r.region;
-    add(row, "objective", ftk::design::to_string(cli.region.objective));
-    add(row, "objective_value", figure(r.objective));
     add(row, "region_locations", s ? std::to_string(s->locations) : "");
     add(row, "region_reachable", s ? std::to_string(s->reachable) : "");
     add(row, "region_fault_tolerant_fraction", s ? s->fault_tolerant_fraction : std::nullopt);
     add(row, "region_mean_fraction", s ? s->mean_fraction : std::nullopt);
   }
+  if (cli.failures == 2) ftk::app::add_pair_columns(row, r.pairs ? &*r.pairs : nullptr, n);
   return row;
 }
 
@@ -482,6 +529,12 @@ int run(const Cli& cli, const char* argv0) {
               << " <= m = " << ftk::task_dim(task)
               << "): its manifolds are isolated points, so there is nothing to design (status "
                  "not-redundant, exit code 6)\n";
+  else if (cli.failures == 2 && table.dof() - ftk::task_dim(task) < 2)
+    std::cerr << "ftk_design: --failures 2: redundancy " << table.dof() - ftk::task_dim(task)
+              << " < 2 (n = " << table.dof() << ", m = " << ftk::task_dim(task)
+              << "): two locked joints leave fewer joints than the task needs, so the "
+                 "two-failure size of every design is 0 by definition and there is nothing to "
+                 "design (status not-redundant, exit code 6)\n";
   ftk::Progress progress;
   options.design.progress = &progress;
   const std::string backend = cli.backend_name(Cli::redundancy(table, cli.common.task));
@@ -522,7 +575,7 @@ int run(const Cli& cli, const char* argv0) {
   if (!nothing_to_run) {
     const double optimum =
         ftk::JointLimits(ftk::Model<>(table), cli.common.limits_on()).optimum(table.dof());
-    const ftk::design::Objective kind = options.design.region.kind;
+    const ftk::design::Objective kind = cli.objective();
     ftk::app::Heartbeat heartbeat(
         !cli.quiet,
         ftk::app::design_beat("ftk_design", progress, optimum, cli.time_limit, cli.threads,
@@ -537,7 +590,7 @@ int run(const Cli& cli, const char* argv0) {
       rows.push_back(design_row(design, table.dof(), backend, cli));
   if (!cli.out_dir.empty()) write_design_files(cli.out_dir, designs, robot);
   if (!cli.history_path.empty())
-    ftk::app::write_output(cli.history_path, format_history(designs, cli.region.objective));
+    ftk::app::write_output(cli.history_path, format_history(designs, cli.objective()));
   if (writer)
     writer->finish();
   else

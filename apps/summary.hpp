@@ -25,6 +25,7 @@
 #include "ftk/measure/size.hpp"
 #include "ftk/progress.hpp"
 #include "ftk/region/map.hpp"
+#include "pair_rows.hpp"
 
 namespace ftk::app {
 
@@ -278,6 +279,7 @@ inline std::string design_summary(const char* tool, const Robot& robot, Task tas
   else if (r.region)
     s += detail::format("  its region: none of its %d locations is reachable\n",
                         r.region->locations);
+  if (r.pairs) s += "  " + pairs_summary("its ", *r.pairs);
   return s;
 }
 

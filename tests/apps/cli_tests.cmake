@@ -1184,6 +1184,46 @@ if(FTK_HAVE_NLOPT)
     VALUES objective=region
     SAME_VALUES "region_mean_fraction>point_summary.csv:mean_fraction")
 endif()
+# ---- ftk_design --failures 2: designs for two failures (docs/theory.md §6.3) -------------------
+# The 4-joint baseline with the planar task (r = 2) designed for its two-failure size: the row
+# has the objective and the pair columns at the end, the history names its value
+# objective_value, and ftk_analyze --failures 2 re-measures the written design to the row's pair
+# figures, digit for digit (the designer measures the final design from its DH CSV as written,
+# as ftk_analyze does). tests/design/two_failure_design_test.cpp checks a planar arm's design
+# against the closed form.
+set(_pairs_work "${_cli_work}/design.failures2")
+set(_pairs_design --dh "${_baselines}/4dof.csv" --task planar --failures 2 --search-pair-step 30
+  --pair-step 15 --quiet)
+ftk_cli_test(design.failures2_planar EXE "${_design}" WORKDIR "${_pairs_work}"
+  SETUP design_failures2 TIMEOUT 600
+  ARGS ${_pairs_design} --max-evaluations 30 --out rows.csv --out-dir out
+  FILE rows.csv
+  FILE_MATCHES ",limits,objective,objective_value,${_pair_columns}\n1,1,[^,]+,(optimal|budget|no-improvement),[^\n]*,off,two-failures,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[0-9.e-]+,[1-4]-[1-4],15,complete\n$")
+ftk_cli_test(analyze.failures2_design FIXTURE design_failures2 WORKDIR "${_pairs_work}"
+  ARGS --dh out/design_1.csv --failures 2 --pair-step 15 --quiet
+  SAME_VALUES "pair_mean=rows.csv:pair_mean" "pair_worst=rows.csv:pair_worst"
+    "pair_worst_pair=rows.csv:pair_worst_pair" "pair_1_2=rows.csv:pair_1_2"
+    "pair_3_4=rows.csv:pair_3_4" "size_rad=rows.csv:size_rad")
+ftk_cli_test(design.failures2_history EXE "${_design}"
+  ARGS ${_pairs_design} --max-evaluations 2 --history history.csv
+  FILE history.csv
+  FILE_MATCHES "^design,evaluation,objective_value,best_objective_value\n1,1,[0-9.e-]+,[0-9.e-]+\n1,2,")
+# The same designs whatever --threads is (restarts in parallel; timing aside).
+ftk_cli_test(design.failures2_threads EXE "${_design}" TIMEOUT 600
+  ARGS ${_pairs_design} --max-evaluations 4 --restarts 2 --threads 1
+  SAME_AS ${_pairs_design} --max-evaluations 4 --restarts 2 --threads 2 IGNORE time_s)
+# Redundancy 1 (the PA-10's pose task): two failures leave 5 joints for 6 coordinates, every
+# design's two-failure size is 0, so there is nothing to design: said, exit code 6, no figures.
+ftk_cli_test(design.failures2_not_redundant EXE "${_design}" RC 6
+  ARGS --dh "${_baselines}/pa10.csv" --failures 2 --quiet
+  STDERR "ftk_design: --failures 2: redundancy 1 < 2 \\(n = 7, m = 6\\): two locked joints leave fewer joints than the task needs"
+  VALUES status=not-redundant objective=two-failures "pair_mean=" "pair_1_2=" "size_rad=" "a_1_m=")
+ftk_cli_test(design.failures2_region EXE "${_design}" RC 2
+  ARGS --dh "${_planar4}" --failures 2 --objective region ${_ball}
+  STDOUT "^$" STDERR "^ftk_design: --failures 2 maximizes the two-failure size: not with --objective region\n")
+ftk_cli_test(design.failures_bad EXE "${_design}" RC 2 ARGS --dh "${_planar4}" --failures 3
+  STDOUT "^$" STDERR "^ftk_design: --failures: ")
+
 # The region's options: a region objective needs a region, and takes one.
 ftk_cli_test(design.region_missing EXE "${_design}" RC 2
   ARGS --dh "${_baselines}/4dof.csv" --objective region

@@ -10,10 +10,13 @@
 // figure decides: it is taken of every new best design whose estimate comes within
 // `locked_within` of the optimum, and of the final design.
 //
-// A region objective (DesignOptions::region, docs/theory.md §6.3) compares designs by the
+// A region objective (DesignOptions::region, docs/theory.md §6.1) compares designs by the
 // region's figure, which is optimal at 1 − tolerance; with any region given, the final design's
 // region figures are measured once more from its DH CSV as written, so that ftk_map reports the
-// same figures for the file.
+// same figures for the file. The two-failure objective (DesignOptions::two_failures, §6.3)
+// compares designs by the two-failure size on the search's coarse grid, optimal at
+// 1 − tolerance; the final design is measured once more on the fine grid from its DH CSV as
+// written, as ftk_analyze --failures 2 measures the file.
 //
 // With DesignOptions::snap the final design is put on a decimal grid first and evaluated
 // afresh — driven to a singularity again from its configuration, since the grid moves it by up
@@ -42,7 +45,7 @@ class BestDesign {
   BestDesign(const SizeObjective<T, N>& objective, const DesignOptions& options)
       : objective_(&objective), options_(&options) {
     result_.optimal_size = objective.optimal_size();
-    result_.kind = objective.region().kind;
+    result_.kind = objective.kind();
   }
 
   double goal() const { return (1 - options_->tolerance) * objective_->best_score(); }
@@ -101,8 +104,7 @@ class BestDesign {
     } else if (has_) {
       if (options_->snap > 0) snap();
       if (objective_->objective_is_bound() && !measured_) measure();
-      if (optimal_ && !objective_->objective_is_bound() &&
-          objective_->region().kind == Objective::point) {
+      if (optimal_ && !objective_->objective_is_bound() && objective_->kind() == Objective::point) {
         result_.confirmed = !options_->confirm_locked || cross_check();
         if (!result_.confirmed) {
           optimal_ = false;  // the run stopped at the goal, but the cross-check disagrees
@@ -110,6 +112,7 @@ class BestDesign {
         }
       }
       if (objective_->region().given() && !cut_short_) measure_region();
+      if (objective_->two_failures().on && !cut_short_) measure_pairs();
       if (optimal_) status = DesignStatus::optimal;
       if (cut_short_) status = DesignStatus::interrupted;
     } else {
@@ -155,6 +158,14 @@ class BestDesign {
     const DhTable written = io::parse_dh_csv(io::format_dh_csv(result_.table), "the design");
     result_.region = objective_->region_figures(written);
     cut_short_ = !result_.region.has_value();
+  }
+
+  /// The two-failure figures of the final design as its DH CSV reads back, on the fine grid. A
+  /// stop during the measure leaves them empty and the run `interrupted`.
+  void measure_pairs() {
+    const DhTable written = io::parse_dh_csv(io::format_dh_csv(result_.table), "the design");
+    result_.pairs = objective_->pair_figures(written);
+    cut_short_ = !result_.pairs.has_value();
   }
 
   /// r ≥ 2: the design's size as ftk_analyze reports it, which decides whether it is optimal.

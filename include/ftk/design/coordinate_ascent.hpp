@@ -43,7 +43,7 @@ class CoordinateAscent {
         space_(std::move(space)),
         options_(options),
         objective_(baseline_, space_, options_.measure, options_.singular, options_.stop,
-                   options_.region) {}
+                   options_.region, options_.two_failures) {}
 
   DesignResult run() {
     RunContext<T, N> run(objective_, options_, kSalt);

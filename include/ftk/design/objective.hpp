@@ -1,7 +1,8 @@
 // The objective every design backend maximizes (docs/theory.md §3, §6.3): drive the arm with
 // design p to a singular configuration from a given start, then measure the size of the
 // manifolds of the location it reached — and, for a region objective, the region's figures
-// there (DesignOptions::region): the locations around that singular location, or a fixed region.
+// there (DesignOptions::region): the locations around that singular location, or a fixed region;
+// for the two-failure objective (DesignOptions::two_failures), the two-failure size there.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,6 +22,7 @@
 #include "ftk/measure/arc_set.hpp"
 #include "ftk/measure/joint_limits.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/measure/two_failures.hpp"
 #include "ftk/random.hpp"
 #include "ftk/region/locations.hpp"
 #include "ftk/region/map.hpp"
@@ -32,7 +34,8 @@ struct Evaluation {
   bool ok = false;          ///< a singularity was reached and measured
   bool degenerate = false;  ///< rejected: the task Jacobian is rank-deficient everywhere
   double size = 0;          ///< [rad]
-  double score = 0;  ///< what the backends maximize: `size`, or the region's figure (score_of)
+  double score = 0;  ///< what the backends maximize: `size`, the region's figure (score_of) or
+                     ///< the two-failure size
   Eigen::Matrix<double, N, 1> q;  ///< the singular configuration (joints wrapped to [-π, π))
   Eigen::VectorXd p;              ///< the design measured (clamped)
   SizeResult report;
@@ -46,18 +49,22 @@ class SizeObjective {
 
   /// `stop` ends a measure early (SizeOptions::stop); a measure it cut short is not an
   /// evaluation.
-  /// A region objective measures the point as ftk_analyze reports it (SizeMethod::standard),
-  /// whatever `measure.method`: the point's size is then a figure of the result, not a search
-  /// objective.
+  /// A region or two-failure objective measures the point as ftk_analyze reports it
+  /// (SizeMethod::standard), whatever `measure.method`: the point's size is then a figure of the
+  /// result, not a search objective.
   SizeObjective(const DhTable& baseline, const DesignSpace& space, const SizeOptions& measure,
                 const SingularityOptions& singular, StopFlag stop = nullptr,
-                RegionObjective region = {})
+                RegionObjective region = {}, TwoFailureObjective pairs = {})
       : baseline_(&baseline),
         space_(&space),
-        measure_(with_stop(measure, stop, region.kind)),
+        measure_(with_stop(measure, stop, region.kind != Objective::point || pairs.on, pairs.on)),
         singular_(singular),
         limits_(Model<N>(baseline), measure.limits),
-        region_(std::move(region)) {
+        region_(std::move(region)),
+        pairs_(std::move(pairs)) {
+    pairs_.search.stop = stop;
+    pairs_.search.limits = measure.limits;
+    pairs_.search.threads = 1;  // the restarts run in parallel
     region_.map.task = T;
     region_.map.threads = 1;
     region_.map.stop = stop;
@@ -99,6 +106,15 @@ class SizeObjective {
     out.q = q;
     out.p = p;
     out.ok = std::isfinite(out.size) && !out.report.interrupted;
+    if (out.ok && pairs_.on) {
+      const std::optional<TwoFailureResult> pairs =
+          pair_figures(model, q, out.report, pairs_.search.step);
+      out.ok = pairs.has_value();  // a stop cut the measure short: no evaluation
+      if (out.ok) out.score = pairs->mean;
+      out.report.traced.samples.clear();  // the seeds: not kept with the design
+      out.report.visited_locked.samples.clear();
+      out.report.visited_eq7.samples.clear();
+    }
     if (out.ok && region_.kind != Objective::point) {
       DhTable at = table;
       for (int i = 0; i < q.size(); ++i) at.rows[i].theta = q[i];
@@ -136,10 +152,42 @@ class SizeObjective {
     return s.mean_fraction.value_or(0) * s.reachable / s.measured;
   }
 
-  /// The best figure an objective can have: the optimal size, or 1 for a region objective.
-  double best_score() const { return region_.kind == Objective::point ? optimal_size() : 1.0; }
+  /// The two-failure measure at q of `model`, seeded by the configurations the size measure
+  /// `size` visited (recorded: the two-failure objective records them), on a grid of `step`
+  /// [rad]. Empty when a stop cut it short.
+  std::optional<TwoFailureResult> pair_figures(const Model<N>& model, const JointVector& q,
+                                               const SizeResult& size, double step) const {
+    TwoFailureOptions o = pairs_.search;
+    o.step = step;
+    Data<N> data(model);
+    forward_kinematics(model, data, q);
+    TwoFailureResult r =
+        two_failure_measure<T, N>(model, data.tool, visited_configurations<N>(q, size), o);
+    if (r.status == TwoFailureStatus::interrupted) return std::nullopt;
+    return r;
+  }
+
+  /// The two-failure figures of `design` at its theta column on the final grid
+  /// (TwoFailureObjective::final_step), measured as ftk_analyze --failures 2 measures that
+  /// table: the size as reported, then the pairs seeded by its configurations. Empty when a stop
+  /// cut either short.
+  std::optional<TwoFailureResult> pair_figures(const DhTable& design) const {
+    const JointVector q = design.configuration();
+    const Model<N> model(design);
+    const SizeResult size = measure_size<T, N>(model, q, measure_);
+    if (size.interrupted) return std::nullopt;
+    return pair_figures(model, q, size, pairs_.final_step);
+  }
+
+  /// What the design maximizes.
+  Objective kind() const { return pairs_.on ? Objective::two_failures : region_.kind; }
+
+  /// The best figure an objective can have: the optimal size, or 1 for a region or two-failure
+  /// objective.
+  double best_score() const { return kind() == Objective::point ? optimal_size() : 1.0; }
 
   const RegionObjective& region() const { return region_; }
+  const TwoFailureObjective& two_failures() const { return pairs_; }
 
   /// Whether the arm's task Jacobian reaches rank m anywhere. A design that loses rank
   /// everywhere (all joint axes parallel, say: a planar arm asked for a spatial task) has
@@ -163,7 +211,7 @@ class SizeObjective {
   /// the eq. 7 estimate, the default for redundancy ≥ 2 (see best_design.hpp). A region
   /// objective is its own figure.
   bool objective_is_bound() const {
-    return region_.kind == Objective::point && baseline_->dof() - TaskTraits<T>::m >= 2 &&
+    return kind() == Objective::point && baseline_->dof() - TaskTraits<T>::m >= 2 &&
            measure_.method == SizeMethod::eq7;
   }
 
@@ -182,9 +230,10 @@ class SizeObjective {
   const DhTable& baseline() const { return *baseline_; }
 
  private:
-  static SizeOptions with_stop(SizeOptions o, StopFlag stop, Objective kind) {
+  static SizeOptions with_stop(SizeOptions o, StopFlag stop, bool standard, bool record) {
     o.stop = stop;
-    if (kind != Objective::point) o.method = SizeMethod::standard;
+    if (standard) o.method = SizeMethod::standard;
+    if (record) o.manifolds.trace.record_samples = true;  // the two-failure measure's seeds
     return o;
   }
 
@@ -194,6 +243,7 @@ class SizeObjective {
   SingularityOptions singular_;
   JointLimits limits_;
   RegionObjective region_;
+  TwoFailureObjective pairs_;
 };
 
 }  // namespace ftk::design

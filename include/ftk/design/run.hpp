@@ -77,8 +77,10 @@ DesignBackend coordinate_backend() {
 /// Runs options.batch.restarts designs of the baseline (run_batch): restart 0 from the table's
 /// configuration, the others from seeded random ones; results ordered by restart,
 /// near-duplicates once. A task the arm is not redundant for (n ≤ m) has no self-motion to
-/// design: one result, status not_redundant, no table and no figures. Throws InvalidArgument for a
-/// table the designer cannot change (a prismatic joint) or a space of another joint count.
+/// design: one result, status not_redundant, no table and no figures; so has a two-failure
+/// objective (DesignOptions::two_failures) for redundancy 1, where every design scores 0. Throws
+/// InvalidArgument for a table the designer cannot change (a prismatic joint) or a space of another
+/// joint count.
 template <int Defer = 0>  // a template so that only a program calling it instantiates the shapes
 std::vector<BatchDesign> run(const DhTable& baseline, const RunOptions& options = {}) {
   DhTable table = baseline;
@@ -89,10 +91,16 @@ std::vector<BatchDesign> run(const DhTable& baseline, const RunOptions& options 
   if (space.dof() != table.dof())
     throw InvalidArgument("design::run: the design space has " + std::to_string(space.dof()) +
                           " joints, the baseline " + std::to_string(table.dof()));
-  if (table.dof() - task_dim(*table.task) <= 0) {
+  const TwoFailureObjective& pairs = options.design.two_failures;
+  if (pairs.on && options.design.region.kind != Objective::point)
+    throw InvalidArgument(
+        "design::run: the two-failure objective is not combined with a region objective");
+  // Two failures need redundancy 2: with r < 2 every design's two-failure size is 0.
+  if (table.dof() - task_dim(*table.task) < (pairs.on ? 2 : 1)) {
     BatchDesign none;
     none.seed = options.design.seed;
     none.result.status = DesignStatus::not_redundant;
+    none.result.kind = pairs.on ? Objective::two_failures : options.design.region.kind;
     none.result.optimal_size =
         JointLimits(Model<>(table), options.design.measure.limits).optimum(table.dof());
     return {none};

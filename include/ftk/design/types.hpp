@@ -8,6 +8,8 @@
 #include "ftk/detail/enum_names.hpp"
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/singularity.hpp"
+#include "ftk/math.hpp"
+#include "ftk/measure/pair/two_failure_result.hpp"
 #include "ftk/measure/size.hpp"
 #include "ftk/progress.hpp"
 #include "ftk/region/map.hpp"
@@ -35,19 +37,22 @@ inline const char* to_string(DesignStatus s) {
   return ftk::detail::name_of(kNames, s);
 }
 
-/// What a design maximizes (docs/theory.md §6.3): the size at its singular location (the
-/// source's objective), or a figure of a region of locations (RegionObjective).
+/// What a design maximizes (docs/theory.md §6.1, §6.3): the size at its singular location (the
+/// source's objective), a figure of a region of locations (RegionObjective), or the two-failure
+/// size at its singular location (TwoFailureObjective).
 enum class Objective {
-  point,      ///< the size of the manifolds at the design's singular location
-  region,     ///< the mean fraction size/optimal over the region's reachable locations
-  region_ft,  ///< the fault-tolerant fraction of the region's reachable locations
+  point,         ///< the size of the manifolds at the design's singular location
+  region,        ///< the mean fraction size/optimal over the region's reachable locations
+  region_ft,     ///< the fault-tolerant fraction of the region's reachable locations
+  two_failures,  ///< the two-failure size (mean pair fraction) at the singular location
 };
 
 inline const char* to_string(Objective o) {
   static constexpr ftk::detail::EnumName<Objective> kNames[] = {
       {Objective::point, "point"},
       {Objective::region, "region"},
-      {Objective::region_ft, "region-ft"}};
+      {Objective::region_ft, "region-ft"},
+      {Objective::two_failures, "two-failures"}};
   return ftk::detail::name_of(kNames, o);
 }
 
@@ -68,6 +73,23 @@ struct RegionObjective {
   MapOptions map;
 
   bool given() const { return fixed.has_value() || around > 0; }
+};
+
+/// The two-failure objective (ftk_design --failures 2, docs/theory.md §6.3): a design scores the
+/// two-failure size at its singular location, measured as ftk_analyze --failures 2 measures it
+/// (seeded by the configurations of the size measure ftk_analyze reports). The search measures on
+/// a coarse grid, `search.step`, since one measure costs K² IK solves per pair; the final design
+/// is measured once more on the fine grid, `final_step`, from its DH CSV as written.
+struct TwoFailureObjective {
+  bool on = false;
+  /// The measure of every evaluation; its stop, limits and threads (1: restarts run in
+  /// parallel) are the designer's.
+  TwoFailureOptions search = [] {
+    TwoFailureOptions o;
+    o.step = deg_to_rad(15.0);
+    return o;
+  }();
+  double final_step = deg_to_rad(5.0);  ///< [rad]
 };
 
 struct DesignOptions {
@@ -107,6 +129,9 @@ struct DesignOptions {
   Progress* progress = nullptr;
   /// The objective and its region (default: the size at the singular location, no region).
   RegionObjective region;
+  /// On: maximize the two-failure size instead (region.kind must then be point; a region given
+  /// is measured of the final design only).
+  TwoFailureObjective two_failures;
   /// Keep DesignResult::history, one entry per evaluation. Off, a campaign of many long
   /// restarts holds no per-evaluation record; on or off, the designs are the same.
   bool record_history = true;
@@ -141,6 +166,10 @@ struct DesignResult {
   /// DH CSV read back), the figures ftk_map reports for it. Empty without a region, or when a
   /// stop cut them short.
   std::optional<RegionSummary> region;
+  /// With DesignOptions::two_failures: the final design's two-failure figures on the fine grid
+  /// (TwoFailureObjective::final_step), measured from its DH CSV as written, as ftk_analyze
+  /// --failures 2 measures the file. Empty otherwise, or when a stop cut them short.
+  std::optional<TwoFailureResult> pairs;
   Objective kind = Objective::point;  ///< what `objective` is the figure of
   /// Every evaluation of the run (DesignOptions::record_history; empty when off): entry k is
   /// evaluation k + 1. The final best is `objective` unless DesignOptions::snap moved the design

@@ -140,7 +140,7 @@ class NloptDesigner {
         options_(options),
         algorithm_(algorithm),
         objective_(baseline_, space_, options_.measure, options_.singular, options_.stop,
-                   options_.region) {}
+                   options_.region, options_.two_failures) {}
 
   NloptDesigner(DhTable baseline, DesignSpace space, DesignOptions options,
                 std::string_view algorithm)
