@@ -71,13 +71,15 @@ ${_body}")
   set(${out} "${_srcs}" PARENT_SCOPE)
 endfunction()
 
-# ---- ftk::precompiled: the facades' shapes (ftk/analyze.hpp, ftk/design/run.hpp) compiled once -
-# A program that links it sees their explicit instantiation declarations (FTK_PRECOMPILED) and
-# compiles none of them; one that does not still gets the header-only facades.
+# ---- ftk::precompiled: the facades' shapes (ftk/analyze.hpp, ftk/region/map.hpp,
+# ftk/design/run.hpp) compiled once. A program that links it sees their explicit instantiation
+# declarations (FTK_PRECOMPILED) and compiles none of them; one that does not still gets the
+# header-only facades.
 set(FTK_HAVE_PRECOMPILED OFF)
 if(FTK_BUILD_PRECOMPILED)
   ftk_shape_sources(_ftk_precompiled_srcs ftk_precompiled "ftk/ftk.hpp"
-    FTK_DETAIL_MEASURE_INSTANCES FTK_DETAIL_ANALYZE_INSTANCES FTK_DETAIL_DESIGN_INSTANCES)
+    FTK_DETAIL_MEASURE_INSTANCES FTK_DETAIL_ANALYZE_INSTANCES FTK_DETAIL_MAP_INSTANCES
+    FTK_DETAIL_DESIGN_INSTANCES)
   add_library(ftk_precompiled STATIC ${_ftk_precompiled_srcs})
   add_library(ftk::precompiled ALIAS ftk_precompiled)
   set_target_properties(ftk_precompiled PROPERTIES

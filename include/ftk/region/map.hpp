@@ -180,3 +180,15 @@ MapResult map_region(const DhTable& table, const Region& region, const MapOption
 }  // namespace ftk
 
 #include "ftk/region/detail/map_locations.hpp"
+
+// The map of one shape: EXTERN is `extern` for the declaration a program sees, empty for the
+// definition ftk::precompiled compiles.
+#define FTK_DETAIL_MAP_INSTANCES(EXTERN, task, N)                        \
+  EXTERN template ftk::MapResult ftk::map_locations<ftk::Task::task, N>( \
+      const ftk::Model<N>&, const Eigen::VectorXd&, const ftk::Region&, const ftk::MapOptions&);
+
+#ifdef FTK_PRECOMPILED
+#define FTK_DETAIL_EXTERN_MAP(task, N) FTK_DETAIL_MAP_INSTANCES(extern, task, N)
+FTK_SHAPES(FTK_DETAIL_EXTERN_MAP)
+#undef FTK_DETAIL_EXTERN_MAP
+#endif
