@@ -10,10 +10,15 @@ foreach(src IN LISTS _bench_srcs)
   target_link_libraries(${name} PRIVATE ftk::ftk benchmark::benchmark_main ftk_warnings)
   target_compile_definitions(${name} PRIVATE FTK_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
-# The design benchmark also compares the NLopt backends when they are built.
+# The design benchmark also compares the NLopt backends when they are built; it links ftk_design's
+# NLopt shapes (apps/CMakeLists.txt) where the tools are built, rather than compiling them again.
 if(TARGET design_bench AND FTK_HAVE_NLOPT)
   target_link_libraries(design_bench PRIVATE ftk::nlopt)
   target_compile_definitions(design_bench PRIVATE FTK_BENCH_WITH_NLOPT=1)
+  if(TARGET ftk_design_nlopt_shapes AND TARGET ftk::precompiled)
+    target_link_libraries(design_bench PRIVATE ftk_design_nlopt_shapes)
+    target_compile_definitions(design_bench PRIVATE FTK_PRECOMPILED_NLOPT=1)
+  endif()
 endif()
 
 # FK + Jacobian of the PA-10 against Orocos KDL (Debian: liborocos-kdl-dev), which must compute
@@ -51,3 +56,16 @@ endif()
 add_executable(structured_campaign structured_campaign.cpp)
 target_include_directories(structured_campaign PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(structured_campaign PRIVATE ftk::ftk ftk_warnings)
+
+# These benchmarks call functions ftk::precompiled compiles (the measure, its two methods, the
+# two-failure measure, the map and the coordinate ascent of the shapes of
+# include/ftk/detail/shapes.hpp). Linking it, each runs the library's instance of the same code
+# instead of compiling a copy of its own, which took minutes of CI's build per benchmark.
+if(TARGET ftk::precompiled)
+  foreach(name design_bench manifold_bench map_bench measure_bench two_failures_bench
+      structured_campaign)
+    if(TARGET ${name})
+      target_link_libraries(${name} PRIVATE ftk::precompiled)
+    endif()
+  endforeach()
+endif()

@@ -3,6 +3,7 @@
 // drive that precedes every evaluation.
 #include <benchmark/benchmark.h>
 
+#include "ftk/detail/shapes.hpp"  // the precompiled shapes (FTK_PRECOMPILED)
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/measure/size.hpp"

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "ftk/detail/shapes.hpp"  // the precompiled shapes (FTK_PRECOMPILED)
 #include "measure/structured_robots.hpp"
 
 namespace {

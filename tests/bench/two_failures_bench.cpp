@@ -1,12 +1,14 @@
 // The two-failure measure (docs/theory.md §6.3) of the 8-joint baseline (data/baselines/8dof.csv,
 // task pose, r = 2: 28 pairs) at its table configuration, on grids of 5° (72 × 72 cells a pair)
 // and 2° (180 × 180), one thread, default options otherwise. Only the pair measure of the one
-// shape (pose, 8) is instantiated here, not the size measure. Counters: mean and worst pair
-// fraction, IK solves, seeds, complete (1: no budget was hit).
+// shape (pose, 8) is called here, not the size measure; with ftk::precompiled (FTK_PRECOMPILED)
+// it is the library's instance, compiled once. Counters: mean and worst pair fraction, IK
+// solves, seeds, complete (1: no budget was hit).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "ftk/detail/shapes.hpp"  // the precompiled shapes (FTK_PRECOMPILED)
 #include "ftk/io/dh_csv.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/math.hpp"

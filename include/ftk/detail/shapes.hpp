@@ -8,8 +8,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ftk/dispatch.hpp"
 #include "ftk/error.hpp"
@@ -17,6 +19,7 @@
 #include "ftk/kinematics/singularity.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/measure/size.hpp"
+#include "ftk/measure/two_failures.hpp"
 
 // X(task, N) for every shape dispatch_shape selects.
 #define FTK_SHAPES(X)            \
@@ -28,12 +31,24 @@
   X(orientation, Eigen::Dynamic) \
   X(planar, Eigen::Dynamic)
 
-// The measure and the drive of one shape: EXTERN is `extern` for the declaration a program
-// sees, empty for the definition ftk::precompiled compiles.
-#define FTK_DETAIL_MEASURE_INSTANCES(EXTERN, task, N)                                     \
-  EXTERN template ftk::SizeResult ftk::measure_size<ftk::Task::task, N>(                  \
-      const ftk::Model<N>&, const Eigen::Matrix<double, N, 1>&, const ftk::SizeOptions&); \
-  EXTERN template ftk::SingularityResult ftk::drive_to_singularity<ftk::Task::task, N>(   \
+// The measure, its two methods (the locked-joint measure from seeds, eq. 7), the two-failure
+// measure and the drive of one shape: EXTERN is `extern` for the declaration a program sees,
+// empty for the definition ftk::precompiled compiles. The facades instantiate all of them
+// anyway; declaring them lets a program that calls them directly (the benchmarks) use those
+// instances too.
+#define FTK_DETAIL_MEASURE_INSTANCES(EXTERN, task, N)                                      \
+  EXTERN template ftk::SizeResult ftk::measure_size<ftk::Task::task, N>(                   \
+      const ftk::Model<N>&, const Eigen::Matrix<double, N, 1>&, const ftk::SizeOptions&);  \
+  EXTERN template ftk::LockedJointResult<N> ftk::locked_joint_measure<ftk::Task::task, N>( \
+      const ftk::Model<N>&, const Eigen::Isometry3d&,                                      \
+      const std::vector<Eigen::Matrix<double, N, 1>>&, const ftk::LockedJointOptions&);    \
+  EXTERN template ftk::Eq7Result ftk::eq7_estimate<ftk::Task::task, N>(                    \
+      const ftk::Model<N>&, const Eigen::Isometry3d&, const Eigen::Matrix<double, N, 1>&,  \
+      const ftk::Eq7Options&);                                                             \
+  EXTERN template ftk::TwoFailureResult ftk::two_failure_measure<ftk::Task::task, N>(      \
+      const ftk::Model<N>&, const Eigen::Isometry3d&,                                      \
+      const std::vector<Eigen::Matrix<double, N, 1>>&, const ftk::TwoFailureOptions&);     \
+  EXTERN template ftk::SingularityResult ftk::drive_to_singularity<ftk::Task::task, N>(    \
       const ftk::Model<N>&, Eigen::Matrix<double, N, 1>&, const ftk::SingularityOptions&);
 
 namespace ftk::detail {
