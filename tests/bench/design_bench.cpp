@@ -12,11 +12,13 @@
 #include <string>
 
 #include "ftk/design/coordinate_ascent.hpp"
+#include "ftk/design/run.hpp"  // coordinate_ascent_shape, precompiled (FTK_PRECOMPILED)
 #include "ftk/io/dh_csv.hpp"
 #include "support/baselines.hpp"
 
 #if defined(FTK_BENCH_WITH_NLOPT)
 #include "ftk/design/nlopt/nlopt_designer.hpp"
+#include "ftk/design/nlopt/run.hpp"  // nlopt_shape, in ftk_design's objects (FTK_PRECOMPILED_NLOPT)
 #endif
 
 namespace ftk_test {
@@ -60,9 +62,10 @@ void design(benchmark::State& state, const std::string& key, const char* file, R
   state.counters["fraction"] = r.fraction();
 }
 
+/// CoordinateAscent<T, N>(t, space, o).run(), through the function ftk::precompiled compiles.
 template <Task T, int N>
 DesignResult coordinate(const ftk::DhTable& t, const DesignOptions& o) {
-  return ftk::design::CoordinateAscent<T, N>(t, DesignSpace(t.dof()), o).run();
+  return ftk::design::detail::coordinate_ascent_shape<T, N>(t, DesignSpace(t.dof()), o);
 }
 
 void configure(benchmark::internal::Benchmark* b) {
@@ -92,10 +95,11 @@ BENCHMARK(BM_Design_8dof_Coordinate)->Apply(configure);
 #if defined(FTK_BENCH_WITH_NLOPT)
 namespace ftk_test {
 
+/// NloptDesigner<T, N>(t, space, o, a).run(), through the function ftk_design's objects compile.
 template <Task T, int N>
 auto nlopt_backend(ftk::design::NloptAlgorithm a) {
   return [a](const ftk::DhTable& t, const DesignOptions& o) {
-    return ftk::design::NloptDesigner<T, N>(t, DesignSpace(t.dof()), o, a).run();
+    return ftk::design::detail::nlopt_shape<T, N>(t, DesignSpace(t.dof()), o, a);
   };
 }
 
