@@ -292,6 +292,16 @@ struct CommonOptions {
     return limits || (urdf_limits_by_default && !urdf_path.empty() && !no_limits);
   }
 
+  /// The robot as the '#' metadata of an --out file names it: the file, and the chain and
+  /// convention options that change what the file means.
+  std::string robot_metadata() const {
+    std::string robot = urdf_path.empty() ? "dh " + dh_path : "urdf " + urdf_path;
+    if (!base_link.empty()) robot += " base " + base_link;
+    if (!tip_link.empty()) robot += " tip " + tip_link;
+    if (convention) robot += std::string(" convention ") + to_string(*convention);
+    return robot;
+  }
+
   /// Adds --dh, --urdf, --base and --tip to `app`; `what` names the robot in the help, e.g.
   /// "Baseline robot".
   void add_robot(CLI::App& app, const std::string& what) {

@@ -318,12 +318,7 @@ struct Cli {
     };
     const auto number = [](double x) { return ftk::io::format_double(x); };
     static constexpr const char* kMeasure[] = {"union", "locked", "eq7"};
-    std::string robot =
-        common.urdf_path.empty() ? "dh " + common.dh_path : "urdf " + common.urdf_path;
-    if (!common.base_link.empty()) robot += " base " + common.base_link;
-    if (!common.tip_link.empty()) robot += " tip " + common.tip_link;
-    if (common.convention)
-      robot += std::string(" convention ") + ftk::to_string(*common.convention);
+    const std::string robot = common.robot_metadata();
     return {{"robot", robot},
             {"dof", std::to_string(table.dof())},
             {"task", ftk::to_string(ftk::detail::resolve_task(table, common.task))},

@@ -205,12 +205,7 @@ struct Cli {
                                                             const ftk::Region& region,
                                                             const ftk::MapOptions& o) const {
     const auto number = [](double x) { return ftk::io::format_double(x); };
-    std::string robot =
-        common.urdf_path.empty() ? "dh " + common.dh_path : "urdf " + common.urdf_path;
-    if (!common.base_link.empty()) robot += " base " + common.base_link;
-    if (!common.tip_link.empty()) robot += " tip " + common.tip_link;
-    if (common.convention)
-      robot += std::string(" convention ") + ftk::to_string(*common.convention);
+    const std::string robot = common.robot_metadata();
     std::string where = !grid_text.empty()        ? "grid " + grid_text
                         : !locations_path.empty() ? "locations " + locations_path
                         : sample > 0              ? "sample " + std::to_string(sample)
