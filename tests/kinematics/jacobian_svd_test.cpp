@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ftk/io/dh_csv.hpp"
+#include "ftk/kinematics/damped_qr.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/jacobian_derivatives.hpp"
 #include "ftk/kinematics/jacobian_gram.hpp"
@@ -154,6 +155,29 @@ TEST(JacobianGram, CriterionAgreesWithTheClosedFormOfThePlanarTwoLink) {
         EXPECT_EQ(gram.well_conditioned(min_ratio, mu), ratio2 >= min_ratio * min_ratio)
             << "delta " << delta << ", ratio " << std::sqrt(ratio2) << ", mu " << mu;
         ++checked;
+        // The bounded solve (the IK's, without eigenvalues) accepts only what the closed form
+        // calls conditioned, always accepts a ratio m² = 4 times above the threshold, and then
+        // agrees with the SVD's step.
+        if (mu > 0) {
+          ftk::JacobianGram<Task::planar> bounded(2);
+          bounded.compute_matrix(data);
+          Eigen::Vector2d e(0.3, -0.7);
+          Eigen::VectorXd by_gram(2), by_svd(2);
+          const bool solved = bounded.dls_solve_bounded(e, mu, min_ratio, by_gram);
+          if (solved) {
+            EXPECT_GE(ratio2, min_ratio * min_ratio) << delta;
+          }
+          if (ratio2 > 4.01 * min_ratio * min_ratio) {
+            EXPECT_TRUE(solved) << delta;
+          }
+          if (solved) {
+            ftk::JacobianSvd<Task::planar> svd(2);
+            svd.compute(data);
+            svd.dls_solve(e, mu, by_svd);
+            EXPECT_LT((by_gram - by_svd).norm(), 1e-9 * by_svd.norm()) << delta << " " << mu;
+          }
+          EXPECT_NEAR(bounded.trace(), l1 + l2, 1e-14 * (l1 + l2));
+        }
       }
       // The bounds never contradict the closed form, and decide wherever the ratio is further
       // than a factor m² = 4 from the threshold.
@@ -190,6 +214,88 @@ TEST(JacobianGram, CriterionAgreesWithTheClosedFormOfThePlanarTwoLink) {
   EXPECT_TRUE(gram.well_conditioned(1e-3, 0.1));
   gram.compute_matrix(data);
   EXPECT_EQ(gram.compare_ratio_squared(1e-20), -1);  // not positive definite: below anything
+}
+
+// ---- DampedQr: the damped step where J is nearly singular --------------------------------------
+
+// The QR step against the SVD's (both to ~ε·σ_1/√(σ_m² + μ²) relative), on random arms with and
+// without a locked joint, for dampings down to 1e-9·σ_1.
+template <Task T>
+void check_damped_qr_against_svd(int n, std::uint64_t seed) {
+  constexpr int m = ftk::TaskTraits<T>::m;
+  Rng rng(seed);
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE(std::string(ftk::to_string(T)) + ", n = " + std::to_string(n) + ", trial " +
+                 std::to_string(trial));
+    GenericRobot<T> robot(rng, n);
+    Eigen::Matrix<bool, Eigen::Dynamic, 1> locked =
+        Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(n, false);
+    if (trial % 2 == 1) locked[trial % n] = true;
+    ftk::JacobianSvd<T> svd(n);
+    svd.compute(robot.data, locked);
+    ftk::DampedQr<T> qr(n);
+    qr.factor(robot.data, locked);
+    Eigen::Matrix<double, m, 1> e;
+    for (int i = 0; i < m; ++i) e[i] = uniform(rng, -1, 1);
+    const double s1 = svd.sigma()[0], sm = svd.sigma()[svd.rank_capacity() - 1];
+    for (const double mu : {0.3 * s1, 1e-3 * s1, 1e-6 * s1, 1e-9 * s1}) {
+      Eigen::VectorXd by_qr(n), by_svd(n);
+      qr.solve(e, mu, by_qr);
+      svd.dls_solve(e, mu, by_svd);
+      EXPECT_EIGEN_NEAR(by_qr, by_svd, 1e-13 * s1 / std::hypot(sm, mu) * by_svd.norm());
+    }
+  }
+}
+
+TEST(DampedQr, MatchesTheSvdForEveryTask) {
+  check_damped_qr_against_svd<Task::pose>(7, 190);
+  check_damped_qr_against_svd<Task::pose>(8, 191);
+  check_damped_qr_against_svd<Task::position>(4, 192);
+  check_damped_qr_against_svd<Task::orientation>(4, 194);
+  check_damped_qr_against_svd<Task::planar>(3, 195);
+}
+
+// The planar two-link arm with unit links at θ = (0, δ), whose singular values are known in
+// closed form (σ_1² + σ_2² = 3 + 2 cos δ, σ_1 σ_2 = |sin δ|): the step Σ σ_j/(σ_j² + μ²) v_j u_jᵀ e
+// from them, close to the stretched-out singularity and with little damping, where the Cholesky
+// solve of J Jᵀ + μ²I would keep no digit.
+TEST(DampedQr, AgreesWithTheClosedFormOfThePlanarTwoLink) {
+  const ftk::DhTable table = planar_two_link(1, 1);
+  const ftk::ModelX model(table);
+  ftk::DataX data(model);
+  ftk::DampedQr<Task::planar> qr(2);
+  const Eigen::Matrix<bool, Eigen::Dynamic, 1> none =
+      Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(2, false);
+  for (const double delta : {1e-1, 1e-4, 1e-7}) {
+    Eigen::VectorXd q(2);
+    q << 0.0, delta;
+    ftk::compute_kinematics(model, data, q);
+    qr.factor(data, none);
+    const Eigen::Matrix2d J = ftk::task_jacobian<Task::planar>(data);
+    // U, V from the closed-form σ: v_j is the eigenvector of JᵀJ for σ_j², u_j = J v_j / σ_j.
+    const double S = 3 + 2 * std::cos(delta), P = std::abs(std::sin(delta));
+    const double l2 = 2 * P * P / (S + std::sqrt(S * S - 4 * P * P)), l1 = S - l2;
+    const Eigen::Matrix2d JtJ = J.transpose() * J;
+    for (const double mu : {1e-2, 1e-6, 1e-9}) {
+      const Eigen::Vector2d e(0.3, -0.7);
+      Eigen::Vector2d expected = Eigen::Vector2d::Zero();
+      for (const double l : {l1, l2}) {
+        // (JᵀJ − l I) v = 0: v ⊥ the first row of JᵀJ − l I (or its second, if that is larger)
+        const Eigen::Matrix2d M = JtJ - l * Eigen::Matrix2d::Identity();
+        const Eigen::Vector2d r = M.row(0).norm() > M.row(1).norm() ? Eigen::Vector2d(M.row(0))
+                                                                    : Eigen::Vector2d(M.row(1));
+        const Eigen::Vector2d v = Eigen::Vector2d(-r[1], r[0]).normalized();
+        const double s = std::sqrt(l);
+        const Eigen::Vector2d u = J * v / s;
+        expected += s / (l + mu * mu) * u.dot(e) * v;
+      }
+      Eigen::VectorXd step(2);
+      qr.solve(e, mu, step);
+      const double accuracy = 1e-13 * std::sqrt(l1) / std::hypot(std::sqrt(l2), mu);
+      EXPECT_EIGEN_NEAR(step, expected, accuracy * expected.norm())
+          << "delta " << delta << ", mu " << mu;
+    }
+  }
 }
 
 // ---- null space and projector ----------------------------------------------------------------
@@ -395,7 +501,8 @@ TEST(NoAllocation, WatchDetectsAllocations) {
 // For N = Eigen::Dynamic the kinematics, the derivatives and everything built on an SVD allocate
 // nothing after construction, but JacobiSVD::compute itself may: Eigen 3.4's QR preconditioner
 // (ColPivHouseholderQR of Jᵀ, applyHouseholderOnTheLeft) makes a heap temporary per Householder
-// step. So the dynamic check leaves svd.compute() outside the watch.
+// step. So does DampedQr's HouseholderQR. So the dynamic check leaves svd.compute() and the QR
+// step outside the watch.
 template <Task T, int N>
 void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
   constexpr int m = ftk::TaskTraits<T>::m;
@@ -405,6 +512,8 @@ void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
   ftk::Data<N> data(model);
   ftk::JacobianSvd<T, N> svd(n);
   ftk::JacobianGram<T, N> gram(n);
+  ftk::DampedQr<T, N> qr(n);
+  const Eigen::Matrix<bool, N, 1> unlocked = Eigen::Matrix<bool, N, 1>::Constant(n, false);
   Eigen::Matrix<double, N, 1> grad(n), out(n);
   Eigen::Matrix<double, 6, N> dJ(6, n);
   Eigen::Matrix<double, N, N> P(n, n);
@@ -421,6 +530,9 @@ void expect_no_allocation(const ftk::DhTable& table, Rng& rng) {
     ftk::compute_kinematics(model, data, qs);
     if (!kFixed) watch.stop();
     svd.compute(data);
+    qr.factor(data, unlocked);
+    qr.solve(e, 1e-6, out);
+    sink += out.sum();
     watch.stop();
     AllocationWatch rest;
     for (int j = 0; j < svd.rank_capacity(); ++j) {

@@ -66,13 +66,23 @@ class JacobianGram {
            lambda_[0] + mu2 >= min_ratio * min_ratio * (lambda_[m - 1] + mu2);
   }
 
-  /// G alone, without its eigenvalues, for compare_ratio_squared().
+  /// G alone, without its eigenvalues, for compare_ratio_squared() and dls_solve_bounded().
   void compute_matrix(const Data<N, Scalar>& data) {
     J_ = task_jacobian<T>(data);
-    G_ = J_.lazyProduct(J_.transpose());
-    lambda_.setZero();  // not computed: well_conditioned() and σ read false and 0
-    u_valid_ = false;
+    matrix_only();
   }
+
+  /// As compute_matrix(data), with the columns of the joints where `locked` is true set to zero.
+  template <typename DL>
+  void compute_matrix(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
+    J_ = task_jacobian<T>(data);
+    for (int i = 0; i < n_; ++i)
+      if (locked[i]) J_.col(i).setZero();
+    matrix_only();
+  }
+
+  /// tr G = ‖J‖²_F = Σ σ_j², which lies in [σ_1², m·σ_1²]; needs only G.
+  Scalar trace() const { return G_.trace(); }
 
   /// Compares (σ_m/σ_1)² with r2 from bounds, at a fifth of the eigenvalues' cost: −1 where it
   /// is certainly below, +1 where certainly not, 0 where undecided (within a factor m² of r2;
@@ -84,9 +94,7 @@ class JacobianGram {
     if (!(trace > Scalar(0))) return -1;
     llt_.compute(G_);
     if (llt_.info() != Eigen::Success) return -1;
-    inverse_.setIdentity();
-    llt_.matrixL().solveInPlace(inverse_);
-    const Scalar lo = Scalar(1) / (inverse_.squaredNorm() * trace);  // ≤ λ_min/λ_max ≤ m²·lo
+    const Scalar lo = Scalar(1) / (inverse_trace() * trace);  // ≤ λ_min/λ_max ≤ m²·lo
     if (!std::isfinite(lo)) return -1;
     if (Scalar(m * m) * lo < r2) return -1;
     return lo >= r2 ? 1 : 0;
@@ -137,6 +145,27 @@ class JacobianGram {
     return out.allFinite();
   }
 
+  /// As dls_solve(e, μ, out), where bounds from the Cholesky factor L of D = G + μ²I show that
+  /// √(λ_min(D)/λ_max(D)) ≥ min_ratio, so that the solve is exact to ~ε/min_ratio² of the step:
+  /// with tr D⁻¹ = ‖L⁻¹‖²_F, λ_min(D)/λ_max(D) ≥ 1/(tr D · tr D⁻¹) (compare_ratio_squared). No
+  /// eigenvalues are needed, so this works after compute_matrix(). False (out untouched) where
+  /// the bound is not met or the factorization fails; the bound is below the true ratio by at
+  /// most m², so a J whose ratio is ≥ m·min_ratio always passes.
+  template <typename DE, typename DO>
+  bool dls_solve_bounded(const Eigen::MatrixBase<DE>& e, Scalar mu, Scalar min_ratio,
+                         Eigen::MatrixBase<DO>& out) {
+    damped_ = G_;
+    damped_.diagonal().array() += mu * mu;
+    const Scalar trace_d = damped_.trace();
+    if (!(trace_d > Scalar(0))) return false;
+    llt_.compute(damped_);
+    if (llt_.info() != Eigen::Success) return false;
+    if (!(inverse_trace() * trace_d * min_ratio * min_ratio <= Scalar(1))) return false;
+    y_ = llt_.solve(e);
+    out.noalias() = J_.transpose() * y_;
+    return out.allFinite();
+  }
+
   /// out = t − Jᵀ G⁻¹ J t, the component of t in the null space of J (full rank: m ≤ n and
   /// well_conditioned). False where the Cholesky factorization of G fails.
   template <typename DT, typename DO>
@@ -151,6 +180,30 @@ class JacobianGram {
   }
 
  private:
+  /// tr A⁻¹ = ‖L⁻¹‖²_F for the matrix A whose Cholesky factor L llt_ holds, column by column
+  /// of L⁻¹ by forward substitution (Eigen's blocked triangular solve costs more than that for
+  /// an m × m of at most 6 × 6).
+  Scalar inverse_trace() const {
+    const Gram& L = llt_.matrixLLT();  // L in the lower triangle
+    Scalar sum(0);
+    TaskVector x;
+    for (int j = 0; j < m; ++j) {
+      for (int i = j; i < m; ++i) {
+        Scalar s = i == j ? Scalar(1) : Scalar(0);
+        for (int k = j; k < i; ++k) s -= L(i, k) * x[k];
+        x[i] = s / L(i, i);
+        sum += x[i] * x[i];
+      }
+    }
+    return sum;
+  }
+
+  void matrix_only() {
+    G_ = J_.lazyProduct(J_.transpose());
+    lambda_.setZero();  // not computed: well_conditioned() and σ read false and 0
+    u_valid_ = false;
+  }
+
   void factor(bool eigenvectors) {
     G_ = J_.lazyProduct(J_.transpose());  // coefficient-wise: no GEMM set-up for 6 × 8
     u_valid_ = false;
@@ -171,7 +224,7 @@ class JacobianGram {
   }
 
   TaskJacobian J_;
-  Gram G_, damped_, inverse_;
+  Gram G_, damped_;
   TaskVector lambda_, u_min_, y_;  // eigenvalues of G, ascending; the eigenvector of λ_min; work
   Eigen::SelfAdjointEigenSolver<Gram> eigen_;
   Eigen::LLT<Gram> llt_;
