@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "ftk/kinematics/jacobian_svd.hpp"
 #include "support/baselines.hpp"
 
 namespace ftk_test {

@@ -1,23 +1,26 @@
 // Inverse kinematics to a task location x_d by damped least squares with adaptive damping
 // (Levenberg–Marquardt): Δθ = J⁺_λ e with e = x_d − f(θ) (task.hpp) and J⁺_λ of
 // docs/theory.md (2.8), λ shrunk after a step that lowers ‖e‖ and grown after one that does
-// not. Where J Jᵀ + λ²I is well conditioned (condition ≤ 1/kRegularRatio²) the step is
-// Jᵀ(J Jᵀ + λ²I)⁻¹e by Cholesky (jacobian_gram.hpp), a third of an SVD's cost; closer to a
-// singularity, with little damping, it is the SVD's Σ σ_j/(σ_j² + λ²) v_j u_jᵀ e, the same step
-// in exact arithmetic (docs/theory.md §2, "Regular points without an SVD"). Joints may be locked:
-// their Jacobian columns are zeroed, so the step never moves them (the locked-joint measure,
-// docs/theory.md §3.4). Convergence is judged on task_distance (position error + ‖R − R_d‖_F,
-// docs/theory.md (2.4)), never on e alone.
+// not; λ is in units of ‖J‖_F = √tr(J Jᵀ), which lies between σ_1 and √m·σ_1 and costs no
+// eigen-solve. Where J Jᵀ + λ²I is provably well conditioned (condition ≤ 1/kRegularRatio², from
+// bounds on its Cholesky factor) the step is Jᵀ(J Jᵀ + λ²I)⁻¹e by Cholesky (jacobian_gram.hpp),
+// a fraction of an SVD's cost; closer to a singularity, with little damping, it is the same step
+// by two QR factorizations (damped_qr.hpp), as accurate as the SVD's Σ σ_j/(σ_j² + λ²) v_j u_jᵀ e
+// at a third of its cost (docs/theory.md §2, "Regular points without an SVD"). The kinematics of an
+// accepted trial are those of the next iterate, so each iteration computes the forward kinematics
+// once per trial and the Jacobian once. Joints may be locked: their Jacobian columns are zeroed, so
+// the step never moves them (the locked-joint measure, docs/theory.md §3.4). Convergence is judged
+// on task_distance (position error + ‖R − R_d‖_F, docs/theory.md (2.4)), never on e alone.
 #pragma once
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
+#include "ftk/kinematics/damped_qr.hpp"
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/jacobian_gram.hpp"
-#include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
 #include "ftk/random.hpp"
@@ -27,7 +30,7 @@ namespace ftk {
 struct IkOptions {
   int max_iterations = 100;
   double tolerance = 1e-11;      ///< on task_distance
-  double lambda_initial = 1e-4;  ///< damping, in units of σ_1
+  double lambda_initial = 1e-4;  ///< damping, in units of ‖J‖_F
   double lambda_min = 1e-12;
   double lambda_max = 1e2;
   double max_step = 0.5;  ///< cap on ‖Δθ‖ [rad]
@@ -46,9 +49,10 @@ template <Task T, int N = Eigen::Dynamic, typename Scalar = double>
 class IkSolver {
  public:
   static constexpr int m = TaskTraits<T>::m;
-  /// √((σ_m² + λ²)/(σ_1² + λ²)) from which the step is taken by Cholesky: there its rounding
-  /// error, ~ε/kRegularRatio² of the step, is below 2e-10 (jacobian_gram.hpp).
-  static constexpr double kRegularRatio = 1e-3;
+  /// A bound on √((σ_m² + λ²)/(σ_1² + λ²)) from which the step is taken by Cholesky: there its
+  /// rounding error, ~ε/kRegularRatio² of the step, is below 2e-4 (jacobian_gram.hpp), which
+  /// only the next iteration sees: convergence is judged on f(θ) itself.
+  static constexpr double kRegularRatio = 1e-6;
   using JointVector = Eigen::Matrix<Scalar, N, 1>;
   using LockMask = Eigen::Matrix<bool, N, 1>;
   using Transform = Eigen::Transform<Scalar, 3, Eigen::Isometry>;
@@ -58,7 +62,7 @@ class IkSolver {
         options_(options),
         data_(model),
         gram_(model.dof()),
-        svd_(model.dof()),
+        qr_(model.dof()),
         trial_(model.dof()),
         step_(model.dof()),
         none_locked_(LockMask::Constant(model.dof(), false)) {}
@@ -98,20 +102,20 @@ class IkSolver {
         }
       }
       result.iterations = it + 1;
-      gram_.compute(data_, locked);
-      bool svd_done = false;
-      const Scalar scale = std::max(gram_.sigma_max(), Scalar(1e-12));
+      gram_.compute_matrix(data_, locked);
+      bool qr_done = false;
+      const Scalar scale = std::max(std::sqrt(gram_.trace()), Scalar(1e-12));
       bool improved = false;
       // Grow the damping until a step lowers the error (bounded: λ reaches lambda_max).
       while (!improved) {
         const Scalar mu = lambda * scale;
-        if (!gram_.well_conditioned(Scalar(kRegularRatio), mu) || !gram_.dls_solve(e, mu, step_)) {
-          if (!svd_done) svd_.compute(data_, locked);
-          svd_done = true;
-          svd_.dls_solve(e, mu, step_);
+        if (!gram_.dls_solve_bounded(e, mu, Scalar(kRegularRatio), step_)) {
+          if (!qr_done) qr_.factor(data_, locked);
+          qr_done = true;
+          qr_.solve(e, mu, step_);
         }
-        // The zeroed columns leave rounding-level entries in V: a locked joint must not move
-        // at all, not even by 1e-17.
+        // The zeroed columns leave rounding-level entries in the QR step: a locked joint must
+        // not move at all, not even by 1e-17.
         for (int i = 0; i < step_.size(); ++i)
           if (locked[i]) step_[i] = 0;
         const Scalar norm = step_.norm();
@@ -131,7 +135,10 @@ class IkSolver {
           if (lambda > options_.lambda_max) break;
         }
       }
-      compute_kinematics(*model_, data_, q);
+      if (improved)
+        compute_jacobian(*model_, data_);  // the forward kinematics are the accepted trial's
+      else
+        compute_kinematics(*model_, data_, q);
       result.distance = task_distance<T>(x_d, data_.tool);
       if (!improved) {
         result.status =
@@ -182,7 +189,7 @@ class IkSolver {
   IkOptions options_;
   Data<N, Scalar> data_;
   JacobianGram<T, N, Scalar> gram_;
-  JacobianSvd<T, N, Scalar> svd_;
+  DampedQr<T, N, Scalar> qr_;
   JointVector trial_, step_;
   LockMask none_locked_;
 };
