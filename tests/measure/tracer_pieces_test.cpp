@@ -233,7 +233,7 @@ TEST(Corrector, GramAndSvdAnalysesAgreeFromRegularToNearlySingular) {
     const Eigen::Vector2d s = svd.singularValues();
     EXPECT_NEAR(ratio, s[1] / s[0], 1e-12) << k;
     EXPECT_NEAR(cond, s[0] / s[1], 1e-10 * s[0] / s[1]) << k;
-    EXPECT_EQ(was_regular, s[1] / s[0] >= Corrector::kGramRatio) << k;
+    EXPECT_EQ(was_regular, s[1] / s[0] >= ftk::kGramRatio) << k;
     // The slope of σ_2 by central differences along t (on the manifold's tangent plane or not,
     // (2.7) is the directional derivative of σ_2 as a function of θ).
     const auto sigma2 = [&](const Vec3& p) {

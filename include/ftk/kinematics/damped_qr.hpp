@@ -31,9 +31,8 @@ class DampedQr {
   /// of the joints where `locked` is true set to zero (the step then leaves them alone).
   template <typename DL>
   void factor(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
-    Jt_ = task_jacobian<T>(data).transpose();
-    for (int i = 0; i < Jt_.rows(); ++i)
-      if (locked[i]) Jt_.row(i).setZero();
+    auto J = Jt_.transpose();  // J written through a view of Jᵀ's storage
+    task_jacobian<T>(data, locked, J);
     outer_.compute(Jt_);
   }
 

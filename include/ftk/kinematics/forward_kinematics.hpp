@@ -128,4 +128,14 @@ auto task_jacobian(const Data<N, Scalar>& data) {
   return data.J.template middleRows<TaskTraits<T>::m>(TaskTraits<T>::first_row);
 }
 
+/// J = task_jacobian(data) with the columns of the joints where `locked` is true set to zero:
+/// the Jacobian of the arm whose locked joints are held (a step from it leaves them alone).
+template <Task T, int N, typename Scalar, typename DL, typename DJ>
+void task_jacobian(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked,
+                   Eigen::MatrixBase<DJ>& J) {
+  J = task_jacobian<T>(data);
+  for (int i = 0; i < J.cols(); ++i)
+    if (locked[i]) J.col(i).setZero();
+}
+
 }  // namespace ftk

@@ -25,6 +25,10 @@
 
 namespace ftk {
 
+/// σ_m/σ_1 from which the measures read σ, the condition number, null-space projections and ρ
+/// off J Jᵀ instead of an SVD: there they are exact to ~ε·κ² ≤ 2e-12 relative.
+inline constexpr double kGramRatio = 1e-2;
+
 template <Task T, int N = Eigen::Dynamic, typename Scalar = double>
 class JacobianGram {
  public:
@@ -35,7 +39,7 @@ class JacobianGram {
   using JointVector = Eigen::Matrix<Scalar, N, 1>;
 
   explicit JacobianGram(int n)
-      : J_(m, n), G_(Gram::Zero()), lambda_(TaskVector::Zero()), u_min_(TaskVector::Zero()), n_(n) {
+      : J_(m, n), G_(Gram::Zero()), lambda_(TaskVector::Zero()), u_min_(TaskVector::Zero()) {
     J_.setZero();
   }
 
@@ -50,9 +54,7 @@ class JacobianGram {
   /// As compute(data), with the columns of the joints where `locked` is true set to zero.
   template <typename DL>
   void compute(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
-    J_ = task_jacobian<T>(data);
-    for (int i = 0; i < n_; ++i)
-      if (locked[i]) J_.col(i).setZero();
+    task_jacobian<T>(data, locked, J_);
     factor(false);
   }
 
@@ -75,9 +77,7 @@ class JacobianGram {
   /// As compute_matrix(data), with the columns of the joints where `locked` is true set to zero.
   template <typename DL>
   void compute_matrix(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
-    J_ = task_jacobian<T>(data);
-    for (int i = 0; i < n_; ++i)
-      if (locked[i]) J_.col(i).setZero();
+    task_jacobian<T>(data, locked, J_);
     matrix_only();
   }
 
@@ -136,13 +136,7 @@ class JacobianGram {
   /// untouched) where the Cholesky factorization fails.
   template <typename DE, typename DO>
   bool dls_solve(const Eigen::MatrixBase<DE>& e, Scalar mu, Eigen::MatrixBase<DO>& out) {
-    damped_ = G_;
-    damped_.diagonal().array() += mu * mu;
-    llt_.compute(damped_);
-    if (llt_.info() != Eigen::Success) return false;
-    y_ = llt_.solve(e);
-    out.noalias() = J_.transpose() * y_;
-    return out.allFinite();
+    return dls_solve_bounded(e, mu, Scalar(0), out);
   }
 
   /// As dls_solve(e, μ, out), where bounds from the Cholesky factor L of D = G + μ²I show that
@@ -150,7 +144,7 @@ class JacobianGram {
   /// with tr D⁻¹ = ‖L⁻¹‖²_F, λ_min(D)/λ_max(D) ≥ 1/(tr D · tr D⁻¹) (compare_ratio_squared). No
   /// eigenvalues are needed, so this works after compute_matrix(). False (out untouched) where
   /// the bound is not met or the factorization fails; the bound is below the true ratio by at
-  /// most m², so a J whose ratio is ≥ m·min_ratio always passes.
+  /// most m², so a J whose ratio is ≥ m·min_ratio always passes. min_ratio = 0 skips the bound.
   template <typename DE, typename DO>
   bool dls_solve_bounded(const Eigen::MatrixBase<DE>& e, Scalar mu, Scalar min_ratio,
                          Eigen::MatrixBase<DO>& out) {
@@ -160,7 +154,8 @@ class JacobianGram {
     if (!(trace_d > Scalar(0))) return false;
     llt_.compute(damped_);
     if (llt_.info() != Eigen::Success) return false;
-    if (!(inverse_trace() * trace_d * min_ratio * min_ratio <= Scalar(1))) return false;
+    if (min_ratio > Scalar(0) && !(inverse_trace() * trace_d * min_ratio * min_ratio <= Scalar(1)))
+      return false;
     y_ = llt_.solve(e);
     out.noalias() = J_.transpose() * y_;
     return out.allFinite();
@@ -228,7 +223,6 @@ class JacobianGram {
   TaskVector lambda_, u_min_, y_;  // eigenvalues of G, ascending; the eigenvector of λ_min; work
   Eigen::SelfAdjointEigenSolver<Gram> eigen_;
   Eigen::LLT<Gram> llt_;
-  int n_;
   bool u_valid_ = false;  // u_min_ is of the current G
 };
 

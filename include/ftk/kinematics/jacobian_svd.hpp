@@ -56,9 +56,7 @@ class JacobianSvd {
   /// SVD of the Jacobian of the remaining joints (the DLS step then leaves locked joints alone).
   template <typename DL>
   void compute(const Data<N, Scalar>& data, const Eigen::DenseBase<DL>& locked) {
-    J_ = task_jacobian<T>(data);
-    for (int i = 0; i < n_; ++i)
-      if (locked[i]) J_.col(i).setZero();
+    task_jacobian<T>(data, locked, J_);
     svd_.compute(J_, Eigen::ComputeFullU | Eigen::ComputeFullV);
   }
 

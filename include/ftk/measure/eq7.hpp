@@ -184,16 +184,25 @@ class RangeEstimator {
     hi_ = start;
     double gamma = std::clamp(opt_.gamma_initial, opt_.gamma_min, opt_.gamma_max);
     bool unvisited = false;  // theta is an accepted step not counted yet (the start is)
+    bool current = false;    // data_ and column_ are at theta (a rejected step leaves them)
+    double norm = 0;
     for (int step = 0; step < opt_.max_steps && result_.steps < opt_.max_total_steps; ++step) {
       if ((result_.interrupted = result_.interrupted || stop_requested(opt_.stop))) break;
       ++result_.steps;
-      compute_kinematics(model_, data_, theta);
-      analyse();
-      if (unvisited) visit(i, theta);
-      unvisited = false;
-      null_column(i);
-      const double norm = column_.norm();
-      if (!(norm > opt_.null_tolerance)) break;  // local extreme of θ_i (or NaN)
+      if (!current) {
+        // The corrector leaves its kinematics at the step it converged to, theta.
+        if (unvisited)
+          data_ = ik_.data();
+        else
+          compute_kinematics(model_, data_, theta);
+        analyse();
+        if (unvisited) visit(i, theta);
+        unvisited = false;
+        null_column(i);
+        norm = column_.norm();
+        if (!(norm > opt_.null_tolerance)) break;  // local extreme of θ_i (or NaN)
+        current = true;
+      }
       // Predictor along N_J ê_i (unit), then the J⁺ e corrector iterated to the manifold.
       trial = theta + (sign * gamma / norm) * column_;
       const IkResult r = ik_.solve(x_d_, trial);
@@ -203,6 +212,7 @@ class RangeEstimator {
           limits_.inside(trial)) {
         theta = trial;
         unvisited = true;
+        current = false;
         lo_ = lo_.cwiseMin(theta);
         hi_ = hi_.cwiseMax(theta);
         if (hi_[i] - lo_[i] >= kTwoPi) break;  // joint i went all the way round
@@ -213,7 +223,7 @@ class RangeEstimator {
       }
     }
     if (unvisited) {
-      compute_kinematics(model_, data_, theta);
+      data_ = ik_.data();  // no solve since the one that reached theta
       analyse();
       visit(i, theta);
     }
@@ -248,9 +258,6 @@ class RangeEstimator {
     const std::optional<double> rho = by_svd_ ? local_rho_min(svd_) : gram_rho_(gram_.J());
     result_.visits.add(joint, theta, cond, rho, opt_.visits);
   }
-
-  /// σ_m/σ_1 from which a point is analysed from J Jᵀ: σ exact to ~ε·κ² ≤ 2e-12 relative.
-  static constexpr double kGramRatio = 1e-2;
 
   const Model<N>& model_;
   Eigen::Isometry3d x_d_;

@@ -13,6 +13,7 @@
 
 #include "ftk/kinematics/data.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
@@ -69,27 +70,37 @@ struct Visits {
 
 namespace detail {
 
-/// The condition number of the task Jacobian at a configuration, with its own kinematics so that
-/// a measure's solver state is left untouched.
+/// The condition number of the task Jacobian at a configuration, and min_i ρ_i there, with its
+/// own kinematics so that a measure's solver state is left untouched. Both come from J Jᵀ where
+/// J is well conditioned (σ_m/σ_1 ≥ kGramRatio), else from the SVD.
 template <Task T, int N>
 class ConditionProbe {
  public:
   explicit ConditionProbe(const Model<N>& model)
-      : model_(&model), data_(model), svd_(model.dof()) {}
+      : model_(&model), data_(model), gram_(model.dof()), svd_(model.dof()), rho_(model.dof()) {}
 
   double operator()(const Eigen::Matrix<double, N, 1>& q) {
     compute_kinematics(*model_, data_, q);
+    gram_.compute(data_);
+    if (gram_.well_conditioned(kGramRatio)) {
+      rho_min_ = rho_(gram_.J());
+      return gram_.condition_number();
+    }
     svd_.compute(data_);
+    rho_min_ = local_rho_min(svd_);
     return svd_.condition_number();
   }
 
   /// min_i ρ_i at the configuration of the last call (local.hpp); empty where J is singular.
-  std::optional<double> rel_manipulability() const { return local_rho_min(svd_); }
+  std::optional<double> rel_manipulability() const { return rho_min_; }
 
  private:
   const Model<N>* model_;
   Data<N> data_;
+  JacobianGram<T, N> gram_;
   JacobianSvd<T, N> svd_;
+  GramRho<T, N> rho_;
+  std::optional<double> rho_min_;
 };
 
 }  // namespace detail

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "ftk/kinematics/ik.hpp"
+#include "ftk/kinematics/jacobian_gram.hpp"
 #include "ftk/kinematics/jacobian_svd.hpp"
 #include "ftk/kinematics/model.hpp"
 #include "ftk/kinematics/task.hpp"
@@ -47,6 +48,7 @@ class LockedIk {
       : x_d_(x_d),
         opt_(options),
         ik_(model, ik_options(options)),
+        gram_(model.dof()),
         svd_(model.dof()),
         limits_(model, options.limits),
         locked_(LockMask::Constant(model.dof(), false)),
@@ -132,6 +134,8 @@ class LockedIk {
  private:
   /// Rounds of further iterations a solve may take while its error still falls fast.
   static constexpr int kPolishRounds = 9;
+  /// σ_m/σ_1 at or below which the reduced Jacobian counts as having lost rank.
+  static constexpr double kRankLossRatio = 1e-3;
 
   // Where the reduced arm reaches x_d only at (or near) a singular configuration of its own —
   // at a fold of θ_i on the manifold, and everywhere on a manifold of singular points — DLS
@@ -154,13 +158,22 @@ class LockedIk {
       r = ik_.solve(x_d_, q, locked_);
       if (!(r.distance < 0.5 * before) && !r.converged()) break;
     }
-    if (!r.converged() && r.distance <= opt_.rank_loss_ik_tolerance && q.allFinite()) {
-      svd_.compute(ik_.data(), locked_);  // the solver leaves its kinematics at q
-      const double s1 = svd_.sigma()[0];
-      if (!(s1 > 0) || svd_.sigma()[TaskTraits<T>::m - 1] <= 1e-3 * s1)
-        r.status = IkStatus::converged;
-    }
+    if (!r.converged() && r.distance <= opt_.rank_loss_ik_tolerance && q.allFinite() && lost_rank())
+      r.status = IkStatus::converged;
     return r;
+  }
+
+  /// Whether the reduced Jacobian at the solver's kinematics (it leaves them at q) has
+  /// σ_m ≤ kRankLossRatio·σ_1 (or is zero). Bounds from a Cholesky factor of J Jᵀ decide most
+  /// points (JacobianGram::compare_ratio_squared); the SVD decides those within their factor m²
+  /// of the threshold, so the answer is the SVD's to rounding.
+  bool lost_rank() {
+    gram_.compute_matrix(ik_.data(), locked_);
+    const int side = gram_.compare_ratio_squared(kRankLossRatio * kRankLossRatio);
+    if (side != 0) return side < 0;
+    svd_.compute(ik_.data(), locked_);
+    const double s1 = svd_.sigma()[0];
+    return !(s1 > 0) || svd_.sigma()[TaskTraits<T>::m - 1] <= kRankLossRatio * s1;
   }
 
   static IkOptions ik_options(const LockedJointOptions& o) {
@@ -173,6 +186,7 @@ class LockedIk {
   Eigen::Isometry3d x_d_;
   const LockedJointOptions& opt_;
   IkSolver<T, N> ik_;
+  JacobianGram<T, N> gram_;
   JacobianSvd<T, N> svd_;
   JointLimits limits_;
   LockMask locked_;

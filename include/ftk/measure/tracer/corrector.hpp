@@ -36,9 +36,6 @@ class Corrector {
   static constexpr int m = TaskTraits<T>::m;
   /// σ_m/σ_1 below which a point counts as inside a positive-dimensional singular set.
   static constexpr double kSetRatio = 1e-5;
-  /// σ_m/σ_1 from which a point is analysed from J Jᵀ without an SVD: there σ, the tangent and
-  /// the slope of σ_m are exact to ~ε·κ² ≤ 2e-12 relative (kinematics/jacobian_gram.hpp).
-  static constexpr double kGramRatio = 1e-2;
   /// Further rounds of Newton iterations that correct_in_set() may take.
   static constexpr int kFoldRounds = 9;
   using JointVector = Eigen::Matrix<double, N, 1>;
