@@ -4,8 +4,8 @@
 // constructed optimally locally fault-tolerant Jacobian (all rows of N of equal norm) reaching
 // √(r/n); σ_m(ⁱJ) against a BDCSVD of the reduced matrix; a planar 3-link arm whose null vector
 // is the cross product of J's two rows; singular Jacobians giving no figure; fixed and dynamic
-// sizes agreeing; no allocation for fixed sizes. Counted with support/count_allocations.hpp,
-// which must come first.
+// sizes agreeing; no allocation for fixed sizes (counted with support/count_allocations.hpp,
+// which must come first); the locked-joint sweep's condition probe on both of its paths.
 // clang-format off
 #include "support/count_allocations.hpp"
 // clang-format on
@@ -19,11 +19,13 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "ftk/kinematics/dh_table.hpp"
 #include "ftk/kinematics/forward_kinematics.hpp"
 #include "ftk/kinematics/model.hpp"
+#include "ftk/measure/visits.hpp"
 
 namespace ftk_test {
 
@@ -218,6 +220,54 @@ TEST(LocalFaultTolerance, PlanarThreeLinkClosedForm) {
   EXPECT_FALSE(of.rel_manipulability.has_value());
   EXPECT_FALSE(of.post_failure_sigma_min.has_value());
   EXPECT_NEAR(*of.bound, std::sqrt(1.0 / 3.0), 1e-16);
+}
+
+// The locked-joint sweep's probe of a visited configuration (measure/visits.hpp), on the planar
+// 3-link arm: its condition number against the closed form of the 2 × 2 J Jᵀ
+// (σ² = (t ± √(t² − 4d))/2, t = ‖J‖²_F its trace, d = ‖c‖² its determinant) and its min_i ρ_i
+// against |c_i|/‖c‖ (c = J_row1 × J_row2), at regular configurations (read off J Jᵀ), near the
+// stretched-out singularity (σ_m/σ_1 < 10⁻², by the SVD) and at it (no ρ; σ_m is at rounding
+// level).
+TEST(LocalFaultTolerance, ConditionProbeMatchesTheClosedFormOnBothPaths) {
+  const double l[3] = {1.0, 0.8, 0.5};
+  ftk::DhTable table;
+  for (const double li : l) {
+    ftk::DhRow row;
+    row.a = li;
+    table.rows.push_back(row);
+  }
+  const ftk::Model<3> model(table);
+  ftk::detail::ConditionProbe<Task::planar, 3> probe(model);
+  int regular = 0, near_singular = 0;
+  for (const Eigen::Vector3d& q :
+       {Eigen::Vector3d(0.3, 1.1, -0.7), Eigen::Vector3d(-2.0, 0.4, 2.5),
+        Eigen::Vector3d(1.0, 0.02, 0.01), Eigen::Vector3d(0.5, 1e-3, -2e-3),
+        Eigen::Vector3d(0.2, 3e-5, 1e-5)}) {
+    // Closed-form Jacobian of the tool point: column i = (−(y − y_{i−1}), x − x_{i−1}).
+    Eigen::Vector2d o[4] = {Eigen::Vector2d::Zero()};
+    double angle = 0;
+    for (int i = 0; i < 3; ++i) {
+      angle += q[i];
+      o[i + 1] = o[i] + l[i] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
+    Eigen::Matrix<double, 2, 3> J;
+    for (int i = 0; i < 3; ++i) J.col(i) << -(o[3] - o[i]).y(), (o[3] - o[i]).x();
+    // det(J Jᵀ) = ‖c‖² (Cauchy–Binet), exact near the singularity where det(J Jᵀ) of the
+    // product would lose digits: σ_1 σ_2 = ‖c‖.
+    const Eigen::Vector3d c = Eigen::Vector3d(J.row(0).transpose()).cross(J.row(1).transpose());
+    const double t = J.squaredNorm(), d = c.squaredNorm();
+    const double s1 = std::sqrt((t + std::sqrt(t * t - 4 * d)) / 2), s2 = c.norm() / s1;
+    const double cond = probe(q);
+    EXPECT_NEAR(cond, s1 / s2, 1e-9 * s1 / s2) << q.transpose();
+    const std::optional<double> rho = probe.rel_manipulability();
+    ASSERT_TRUE(rho.has_value()) << q.transpose();
+    EXPECT_NEAR(*rho, c.cwiseAbs().minCoeff() / c.norm(), 1e-9) << q.transpose();
+    (s2 / s1 >= ftk::kGramRatio ? regular : near_singular)++;
+  }
+  EXPECT_EQ(regular, 2);  // both paths were taken
+  EXPECT_EQ(near_singular, 3);
+  EXPECT_GT(probe(Eigen::Vector3d(0.7, 0, 0)), 1e15);  // σ_m at rounding level
+  EXPECT_FALSE(probe.rel_manipulability().has_value());
 }
 
 // Singular J (rank < m), J = 0 and n < m: no figure, not 0 or nan.
